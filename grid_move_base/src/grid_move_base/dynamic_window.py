@@ -135,7 +135,9 @@ class Path(object):
         ys = np.atleast_1d(np.asarray(ys, dtype=float))
         s_from = min(max(s_from, 0.0), self.length)
         s_to = min(max(s_to, s_from), self.length)
-        first = max(int(np.searchsorted(self.s, s_from, side="right")) - 1, 0)
+        # The last segment at most: with repeated points (a one-point path is doubled, a plan's
+        # end reached leaves one) "right" would pass them all and leave no segment to search.
+        first = min(max(int(np.searchsorted(self.s, s_from, side="right")) - 1, 0), len(self.points) - 2)
         last = max(min(int(np.searchsorted(self.s, s_to, side="left")), len(self.points) - 1), first + 1)
         a = self.points[first:last]
         seg = self.s[first + 1:last + 1] - self.s[first:last]

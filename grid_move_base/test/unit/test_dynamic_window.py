@@ -107,3 +107,25 @@ def test_arc_poses_follow_a_circle():
     np.testing.assert_allclose(np.hypot(x, y - 0.2), 0.2, atol=1e-9)
     xs, ys, _ = dynamic_window.arc_poses(np.array([0.1, 0.2]), np.array([0.0, 0.0]), 1.0)
     assert xs.shape == (2, 20) and xs[1, -1] == 0.2 and not ys.any()
+
+
+def test_path_closest_on_a_stretch_of_zero_length():
+    # A local path taken at the plan's very end is one point, doubled: s = [0, 0].
+    path = dynamic_window.Path([(0.3, 0.1)])
+    s, d = path.closest(np.array([0.0, 0.3]), np.array([0.0, 0.0]), 0.0, 0.6)
+    np.testing.assert_allclose(s, [0.0, 0.0])
+    np.testing.assert_allclose(d, [math.hypot(0.3, 0.1), 0.1])
+    # The same with repeated points at the start of a longer path and s_from on them.
+    path = dynamic_window.Path([(0.0, 0.0), (0.0, 0.0), (1.0, 0.0)])
+    s, d = path.closest(0.5, 0.2, 0.0, 0.0)
+    assert s[0] == 0.0 and abs(d[0] - math.hypot(0.5, 0.2)) < 1e-9
+
+
+def test_follows_on_from_past_the_end_of_the_plan():
+    # Swung 11 cm past the goal and facing back to it: the plan's nearest point is its end, the
+    # local path one point (move_base crashed here with "attempt to get argmin of an empty
+    # sequence", and the goal was aborted).
+    controller = controller_on([(0.0, 0.0), (0.5, 0.0)])
+    v, w, state = controller.compute((0.6, 0.05, -2.6), NO_SCAN, 0.1)
+    assert controller.progress == 0.5
+    assert state == FOLLOWING
