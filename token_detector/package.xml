@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>grid_move_base</exec_depend>
   <exec_depend>map_files</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>pixy_msgs</exec_depend>

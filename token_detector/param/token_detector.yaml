@@ -60,3 +60,19 @@ raspicam:
   max_distance: 1.0         # m; detections farther away are ignored
   # (seed) HSV bounds, OpenCV hue 0-180, both ends of the red hue range
   ranges: [[[0, 50, 100], [15, 255, 255]], [[165, 50, 100], [180, 255, 255]]]
+
+# Beyond the seed: camera detections are remembered in the map frame in both
+# phases, and the search drives to each place a token was seen (on the SLAM
+# map, with grid_move_base's planner and local controller in this node)
+# instead of a second wall-following round trip. enabled: false searches as
+# the seed did.
+sightings:
+  merge_distance: 0.20      # detections this near one another are one token
+  min_detections: 3         # camera frames before a sighting counts
+  max_attempts: 2           # drives that may end without a token before it is dropped
+
+revisit_sighting:
+  enabled: true
+  snap_radius: 0.3          # m; a sighting next to a wall moves this far at most to a reachable goal
+  resume_after: 0.5         # s of other behaviours after which the goal is sent afresh
+  max_speed: 0.22           # m/s, the Burger's (move_base's speed in phase 2)

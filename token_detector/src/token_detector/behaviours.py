@@ -10,11 +10,20 @@ only ~4 cm long at a known place under the robot's front, so the track of
 its sightings while the robot drives straight over a token brackets the
 token from its near edge to its far edge, and the midpoint of the first and
 last sighting is the token centre. The camera only steers the robot there.
+
+Beyond the seed, the search list has RevisitSighting between the camera's
+MoveTowardsToken and the wall follower: it drives, on the SLAM map, to the
+places where the camera saw tokens during the mapping round trip (and since),
+so the wall follower only runs once every sighting is settled.
 """
 
 import math
 
+import numpy as np
+
 from current_pos.planar import compose, inverse
+from grid_move_base.costmap import INSCRIBED
+from grid_move_base.navigator import ACTIVE, Navigator
 
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
@@ -279,22 +288,122 @@ class MoveTowardsToken(object):
         return limit_command(clamp(linear, 0.0, self.wall_params.max_speed), angular)
 
 
+def open_point_near(costmap, x, y, radius):
+    """Nearest point to (x, y), within radius, where the robot's centre may be; None if none is.
+
+    A token next to a wall lies closer to it than the robot's radius, a goal
+    the planner refuses, though the robot can stand on the token from there.
+    """
+    row, col = costmap.world_to_cell(x, y)
+    reach = int(math.ceil(radius / costmap.resolution))
+    rows = np.arange(max(row - reach, 0), min(row + reach + 1, costmap.shape[0]))
+    cols = np.arange(max(col - reach, 0), min(col + reach + 1, costmap.shape[1]))
+    if not len(rows) or not len(cols):
+        return None
+    rr, cc = np.meshgrid(rows, cols, indexing="ij")
+    distance = np.hypot(rr - row, cc - col) * costmap.resolution
+    candidates = (costmap.costs[rr, cc] < INSCRIBED) & (distance <= radius)
+    if not candidates.any():
+        return None
+    best = np.argmin(np.where(candidates, distance, np.inf))
+    if distance.flat[best] == 0.0:
+        return x, y
+    return costmap.cell_to_world(int(rr.flat[best]), int(cc.flat[best]))
+
+
+class RevisitSighting(object):
+    """Beyond the seed: drive to where the camera saw a token not registered yet.
+
+    The nearest pending sighting (token_detector.sightings) becomes the goal
+    of a grid_move_base Navigator, the move_base stand-in's planner and
+    local controller run in this process, on the SLAM map. On the way the
+    camera sees the token again and MoveTowardsToken, higher in the list,
+    takes over. A drive that ends without a token registered there (the
+    robot arrived, or the navigator gave up: no path, stuck) is an attempt
+    on the sighting; Sightings drops it after its max_attempts.
+
+    The goal is the sighting itself or, next to a wall, the nearest point
+    within snap_radius where the robot's centre may be. While higher
+    behaviours drive, the navigator's clocks (replanning, progress) stand
+    still, so after a break of more than resume_after seconds the goal is
+    sent afresh, on the latest map. max_speed caps the navigator's forward
+    speed (the Burger's 0.22 m/s, as move_base drives in phase 2);
+    control_period is the navigator's time step when it (re)starts.
+    """
+
+    def __init__(self, sightings, snap_radius=0.3, resume_after=0.5, max_speed=0.22,
+                 control_period=0.1):
+        self.sightings = sightings
+        self.snap_radius = float(snap_radius)
+        self.resume_after = float(resume_after)
+        self.control_period = float(control_period)
+        self.navigator = Navigator(controller_params={"max_vel_x": float(max_speed)})
+        self.target = None
+        self._map = None
+        self._last_time = None
+
+    def applicable(self, percepts):
+        if percepts.pose is None or percepts.map is None:
+            return False
+        pending = self.sightings.pending(percepts.tokens)
+        if self.target is not None and self.target not in pending:
+            self.target = None      # registered meanwhile
+        if self.target is None and pending:
+            x, y = percepts.pose[0], percepts.pose[1]
+            self.target = min(pending, key=lambda sighting: sighting.distance(x, y))
+            self._last_time = None
+        return self.target is not None
+
+    def act(self, percepts):
+        now = percepts.time
+        if self._last_time is None or now - self._last_time > self.resume_after:
+            self._send_goal(percepts)
+            dt = self.control_period
+        else:
+            dt = now - self._last_time
+        self._last_time = now
+        command = (0.0, 0.0)
+        if self.navigator.state == ACTIVE:
+            command = self.navigator.update(percepts.pose, percepts.obstacles, now, dt,
+                                            percepts.scan_pose)
+        if self.navigator.state != ACTIVE:
+            self.target.attempts += 1
+            self.target = None
+            return 0.0, 0.0
+        return command
+
+    def _send_goal(self, percepts):
+        if percepts.map is not self._map:
+            self._map = percepts.map
+            self.navigator.set_map(self._map.data, self._map.resolution, self._map.origin)
+        x, y = self.target.x, self.target.y
+        goal = open_point_near(self.navigator.costmap, x, y, self.snap_radius) or (x, y)
+        pose = percepts.pose
+        yaw = math.atan2(goal[1] - pose[1], goal[0] - pose[0])
+        self.navigator.set_goal((goal[0], goal[1], yaw), pose, percepts.time)
+
+
 def mapping_behaviours(wall_params, monitor):
     """The first round trip: follow the left wall, find one when there is none."""
     return [WallFollower(wall_params, monitor), FindWall(params=wall_params)]
 
 
 def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
-                      move_towards=None):
+                      move_towards=None, sightings=None, revisit=None):
     """The token search, highest priority first.
 
-    step_onto, move_towards: keyword arguments of StepOntoToken and
-    MoveTowardsToken (e.g. from the parameter file).
+    step_onto, move_towards, revisit: keyword arguments of StepOntoToken,
+    MoveTowardsToken and RevisitSighting (e.g. from the parameter file).
+    sightings: the camera's Sightings to revisit; None searches as the seed
+    did, by wall following alone.
     """
     token_pass = TokenPass(pass_distance)
     step = StepOntoToken(token_pass, **(step_onto or {}))
-    return [step,
-            CaptureToken(token_pass, registry, pixy_forward=step.pixy_forward),
-            MoveTowardsToken(wall_params, **(move_towards or {})),
-            WallFollower(wall_params),
-            FindWall(params=wall_params)]
+    revisit = None if sightings is None else RevisitSighting(sightings, **(revisit or {}))
+    return [behaviour for behaviour in (
+        step,
+        CaptureToken(token_pass, registry, pixy_forward=step.pixy_forward),
+        MoveTowardsToken(wall_params, **(move_towards or {})),
+        revisit,
+        WallFollower(wall_params),
+        FindWall(params=wall_params)) if behaviour is not None]

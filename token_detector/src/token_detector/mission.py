@@ -8,13 +8,17 @@ the node only has to publish, print and save:
   ROUNDTRIP_MESSAGE and saves the map) and the switch to SEARCHING.
 - SEARCHING: the token search behaviours; a ``TOKEN_REGISTERED`` event for
   every new token (the registry has already written the token file).
+  Beyond the seed, the camera's sightings are remembered in both phases and
+  the search drives to them (RevisitSighting); ``revisit_sighting: enabled:
+  false`` in the parameters searches by wall following alone, as the seed.
 - DONE once ``num_tokens`` tokens are registered: the robot stands still.
 """
 
 import yaml
 
-from token_detector.behaviours import Arbiter, mapping_behaviours, search_behaviours
+from token_detector.behaviours import Arbiter, RevisitSighting, mapping_behaviours, search_behaviours
 from token_detector.roundtrip_monitor import RoundtripMonitor
+from token_detector.sightings import Sightings
 from token_detector.wall_following import WallFollowingParams
 
 MAPPING, SEARCHING, DONE = "mapping", "searching", "done"
@@ -24,7 +28,7 @@ ROUNDTRIP_MESSAGE = "Initial roundtrip complete! Switched to different behaviors
 # Sections of param/token_detector.yaml the mission reads; each maps to the
 # keyword arguments of one class, whose defaults are the seed's values.
 PARAM_SECTIONS = ("wall_following", "roundtrip", "step_onto_token", "move_towards_token",
-                  "token_pass")
+                  "token_pass", "sightings", "revisit_sighting")
 
 
 def load_params(path):
@@ -67,15 +71,27 @@ class TokenMission(object):
         self.registry = registry
         wall_params = WallFollowingParams(**params.get("wall_following", {}))
         self.monitor = RoundtripMonitor(**params.get("roundtrip", {}))
+        self.sightings = Sightings(**params.get("sightings", {}))
+        revisit = dict(params.get("revisit_sighting", {}))
         self.mapping = Arbiter(mapping_behaviours(wall_params, self.monitor))
         self.search = Arbiter(search_behaviours(
             wall_params, registry, step_onto=params.get("step_onto_token"),
             move_towards=params.get("move_towards_token"),
+            sightings=self.sightings if revisit.pop("enabled", True) else None, revisit=revisit,
             **params.get("token_pass", {})))
         self.phase = SEARCHING if skip_roundtrip else MAPPING
 
+    def revisit_target(self):
+        """The Sighting the search is driving to, or None."""
+        for behaviour in self.search.behaviours:
+            if isinstance(behaviour, RevisitSighting):
+                return behaviour.target
+        return None
+
     def step(self, percepts):
         events = []
+        if self.phase != DONE:
+            self.sightings.observe(percepts)
         if self.phase == MAPPING:
             command = self.mapping.step(percepts)
             if self.monitor.done:

@@ -14,6 +14,8 @@ from collections import namedtuple
 
 import numpy as np
 
+from grid_move_base.scan import scan_points
+
 # Sector name -> (centre, half width) in degrees, counter-clockwise from the
 # front. The seed looked at 30 degree wide cones; the rear is of no use to a
 # robot that only drives forward.
@@ -38,6 +40,8 @@ LEFT_WALL_TO_DEG = 180.0
 # near accuracy and for the body turning a little on the way.
 FOOTPRINT_RADIUS = 0.105
 PATH_HALF_WIDTH = FOOTPRINT_RADIUS + 0.02
+BASE_SCAN = (-0.032, 0.0, 0.0)    # base_scan's (x, y, yaw) in base_footprint
+RANGE_MAX = 3.5                   # m, LDS-01
 
 WallPoint = namedtuple("WallPoint", "range bearing")
 WallPoint.__doc__ = """Nearest LiDAR return: range (m) and bearing (rad, left positive)."""
@@ -61,10 +65,17 @@ class Percepts(object):
     free_ahead: how far (m) the robot can drive straight ahead before its
         footprint touches a LiDAR return (see free_ahead_from_ranges),
         math.inf when nothing is in the way.
+    obstacles: (N, 2) array of the scan's returns in base_footprint.
+    scan_pose: the map pose when the scan was taken (it is up to 0.2 s
+        old), or None when not known.
+    map: the SLAM map (map_files.map_io.OccupancyMap), or None; the same
+        object until a new map arrives.
+    time: seconds (ROS time in the node).
     """
 
     def __init__(self, sectors=None, left_wall=None, pose=None, detections=(),
-                 on_token=False, pixy_offset=None, tokens=(), free_ahead=math.inf):
+                 on_token=False, pixy_offset=None, tokens=(), free_ahead=math.inf,
+                 obstacles=None, scan_pose=None, map=None, time=0.0):
         self.sectors = dict((name, math.inf) for name in SECTORS)
         self.sectors.update(sectors or {})
         self.left_wall = left_wall
@@ -74,6 +85,10 @@ class Percepts(object):
         self.on_token = bool(on_token)
         self.pixy_offset = pixy_offset
         self.tokens = list(tokens)
+        self.obstacles = np.zeros((0, 2)) if obstacles is None else obstacles
+        self.scan_pose = scan_pose
+        self.map = map
+        self.time = float(time)
 
     def __repr__(self):
         return "Percepts(%r)" % self.__dict__
@@ -136,10 +151,13 @@ def free_ahead_from_ranges(ranges, angle_min, angle_increment, range_min=0.12,
     return max(0.0, float(run.min()))
 
 
-def percepts_from_scan(ranges, angle_min, angle_increment, range_min=0.12, **others):
+def percepts_from_scan(ranges, angle_min, angle_increment, range_min=0.12, range_max=RANGE_MAX,
+                       **others):
     """Percepts with the LiDAR part taken from one scan; others as Percepts."""
     return Percepts(sectors=sectors_from_ranges(ranges, angle_min, angle_increment, range_min),
                     left_wall=nearest_left_wall(ranges, angle_min, angle_increment, range_min),
                     free_ahead=free_ahead_from_ranges(ranges, angle_min, angle_increment,
                                                       range_min),
+                    obstacles=scan_points(ranges, angle_min, angle_increment, range_min,
+                                          range_max, BASE_SCAN),
                     **others)

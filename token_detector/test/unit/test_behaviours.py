@@ -2,13 +2,18 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from current_pos.planar import compose, inverse
-from token_detector.behaviours import (Arbiter, CaptureToken, MoveTowardsToken, StepOntoToken,
-                                       TokenPass, mapping_behaviours, search_behaviours)
+from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
+from map_files.map_io import OccupancyMap
+from token_detector.behaviours import (Arbiter, CaptureToken, MoveTowardsToken, RevisitSighting,
+                                       StepOntoToken, TokenPass, mapping_behaviours,
+                                       open_point_near, search_behaviours)
 from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
+from token_detector.sightings import Sightings
 from token_detector.token_registry import Token, TokenRegistry
 from token_detector.wall_following import FindWall, WallFollower, WallFollowingParams
 
@@ -251,3 +256,79 @@ def test_search_priorities_on_one_snapshot():
     snapshot.left_wall, snapshot.sectors = None, Percepts().sectors
     arbiter.step(snapshot)
     assert type(arbiter.active) is FindWall
+
+
+def corridor_map(length=3.0, width=0.6, resolution=0.05, closed_at=None):
+    """A straight corridor along +x from x = 0, walls one cell thick round it.
+
+    closed_at: x of a wall across the corridor.
+    """
+    rows, cols = int(round(width / resolution)) + 2, int(round(length / resolution)) + 2
+    data = np.full((rows, cols), 0, dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = 100
+    if closed_at is not None:
+        data[:, int(round(closed_at / resolution)) + 1] = 100
+    # Cell (1, 1) starts at (0, -width / 2).
+    return OccupancyMap(data, resolution, (-resolution, -width / 2 - resolution, 0.0))
+
+
+def seen(sightings, x, y, times=3):
+    for _ in range(times):
+        sightings.add(x, y)
+
+
+def test_revisit_sighting_needs_a_map_and_a_pending_sighting():
+    sightings = Sightings()
+    revisit = RevisitSighting(sightings)
+    corridor = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map())
+    assert not revisit.applicable(corridor)
+    seen(sightings, 2.0, 0.0, times=1)
+    assert not revisit.applicable(corridor)       # one frame is not enough
+    seen(sightings, 2.5, 0.0)
+    seen(sightings, 2.0, 0.0)
+    assert not revisit.applicable(Percepts(pose=(0.3, 0.0, 0.0)))
+    assert revisit.applicable(corridor)
+    assert (revisit.target.x, revisit.target.y) == (2.0, 0.0)     # the nearest
+    corridor.tokens = [registered(2.02, 0.01)]
+    assert revisit.applicable(corridor) and revisit.target.x == 2.5
+    corridor.tokens.append(registered(2.5, 0.0, name=1))
+    assert not revisit.applicable(corridor)
+
+
+def test_revisit_sighting_drives_along_the_corridor_to_it():
+    sightings = Sightings()
+    seen(sightings, 2.0, 0.0)
+    revisit = RevisitSighting(sightings)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(), time=10.0)
+    assert revisit.applicable(snapshot)
+    linear = 0.0
+    for step in range(5):
+        snapshot.time = 10.0 + 0.1 * step
+        linear, angular = revisit.act(snapshot)
+    assert linear > 0.0 and abs(angular) < 0.5
+    assert sightings.sightings[0].attempts == 0
+
+
+def test_an_unreachable_sighting_counts_as_an_attempt():
+    sightings = Sightings(max_attempts=1)
+    seen(sightings, 2.0, 0.0)
+    revisit = RevisitSighting(sightings)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(closed_at=1.0), time=1.0)
+    assert revisit.applicable(snapshot)
+    assert revisit.act(snapshot) == (0.0, 0.0)
+    assert sightings.sightings[0].attempts == 1 and revisit.target is None
+    assert not revisit.applicable(snapshot)
+
+
+def test_a_sighting_at_a_wall_is_approached_from_where_the_robot_fits():
+    costmap = costmap_from_occupancy(corridor_map().data, 0.05, (-0.05, -0.35, 0.0))
+    x, y = open_point_near(costmap, 1.0, 0.28, radius=0.3)
+    assert costmap.cost_at(x, y) < INSCRIBED and abs(x - 1.0) < 0.06 and y < 0.2
+    assert open_point_near(costmap, 1.0, 0.0, radius=0.3) == (1.0, 0.0)
+    assert open_point_near(costmap, 1.0, 0.28, radius=0.02) is None
+
+
+def test_search_revisits_sightings_between_the_camera_and_the_wall_follower():
+    search = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=Sightings())
+    assert [type(b) for b in search] == [StepOntoToken, CaptureToken, MoveTowardsToken,
+                                         RevisitSighting, WallFollower, FindWall]

@@ -6,7 +6,8 @@ import os
 import pytest
 
 from closed_loop import MissionLoop
-from current_pos.planar import compose
+from current_pos.planar import compose, inverse
+from labyrinth_sim.world_map import world_occupancy_map
 from token_detector.mission import (DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE,
                                     SEARCHING, TOKEN_REGISTERED, TokenMission, load_params)
 from token_detector.percepts import Percepts, WallPoint
@@ -131,3 +132,29 @@ def test_lab_world_token_past_a_wall_end_is_reached_without_touching_the_wall():
     assert any(math.hypot(x - token_11.x, y - token_11.y) < 0.05 for x, y, _ in found)
     last = poses[-50:]
     assert sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(last, last[1:])) > 0.3
+
+
+def test_lab_world_search_drives_to_a_token_the_mapping_round_trip_saw():
+    # The round trip's camera saw token 6, on the labyrinth's left side; the
+    # search plans its way there on the map instead of following walls (and
+    # takes the tokens its camera sees on the way).
+    loop = MissionLoop("lab")
+    registry = TokenRegistry()
+    mission = TokenMission(len(loop.world.tokens), registry, skip_roundtrip=True)
+    truth = dict((t.name, compose(inverse(loop.world.start), (t.x, t.y, 0.0)))
+                 for t in loop.world.tokens)
+    for _ in range(3):
+        mission.sightings.add(truth[6][0] + 0.03, truth[6][1] - 0.02)
+    slam_map = world_occupancy_map(loop.world, frame=loop.world.start)
+    behaviours, found = set(), set()
+    while 6 not in found and loop.robot.time < 200.0:
+        step = mission.step(loop.percepts(map=slam_map, time=loop.robot.time))
+        behaviours.add(step.behaviour)
+        loop.step(step.command)
+        for token in registry.tokens:
+            error, name = min((math.hypot(token.x - x, token.y - y), name)
+                              for name, (x, y, _) in truth.items())
+            assert error < 0.03
+            found.add(name)
+    assert 6 in found and loop.robot.bumps == 0
+    assert "RevisitSighting" in behaviours and "WallFollower" not in behaviours
