@@ -23,6 +23,7 @@ import numpy as np
 
 from current_pos.planar import compose, inverse
 from grid_move_base.costmap import INSCRIBED
+from grid_move_base.geodesic import costmap_free_space, distance_at, geodesic_distances
 from grid_move_base.navigator import ACTIVE, Navigator
 
 from token_detector.pixy_detector import PIXY_FORWARD
@@ -314,9 +315,11 @@ def open_point_near(costmap, x, y, radius):
 class RevisitSighting(object):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
-    The nearest pending sighting (token_detector.sightings) becomes the goal
-    of a grid_move_base Navigator, the move_base stand-in's planner and
-    local controller run in this process, on the SLAM map. On the way the
+    The pending sighting (token_detector.sightings) nearest along the
+    corridors becomes the goal of a grid_move_base Navigator, the move_base
+    stand-in's planner and local controller run in this process, on the SLAM
+    map. Nearest in a straight line would not do: on the lab world the token
+    closest to the start that way is 12 m round by the corridors. On the way the
     camera sees the token again and MoveTowardsToken, higher in the list,
     takes over. A drive that ends without a token registered there (the
     robot arrived, or the navigator gave up: no path, stuck) is an attempt
@@ -349,10 +352,32 @@ class RevisitSighting(object):
         if self.target is not None and self.target not in pending:
             self.target = None      # registered meanwhile
         if self.target is None and pending:
-            x, y = percepts.pose[0], percepts.pose[1]
-            self.target = min(pending, key=lambda sighting: sighting.distance(x, y))
+            self._use_map(percepts.map)
+            self.target = self._nearest(pending, percepts.pose)
             self._last_time = None
         return self.target is not None
+
+    def _use_map(self, slam_map):
+        if slam_map is not self._map:
+            self._map = slam_map
+            self.navigator.set_map(slam_map.data, slam_map.resolution, slam_map.origin)
+
+    def _goal_point(self, sighting):
+        return open_point_near(self.navigator.costmap, sighting.x, sighting.y,
+                               self.snap_radius) or (sighting.x, sighting.y)
+
+    def _nearest(self, pending, pose):
+        """The sighting nearest along the corridors (in a straight line when none is reachable)."""
+        costmap = self.navigator.costmap
+        start = open_point_near(costmap, pose[0], pose[1], self.snap_radius)
+        distances = {}
+        if start is not None:
+            free, origin = costmap_free_space(costmap)
+            field = geodesic_distances(free, costmap.resolution, origin, start)
+            for sighting in pending:
+                distances[sighting] = distance_at(field, costmap.resolution, origin,
+                                                  self._goal_point(sighting))
+        return min(pending, key=lambda s: (distances.get(s, math.inf), s.distance(pose[0], pose[1])))
 
     def act(self, percepts):
         now = percepts.time
@@ -373,11 +398,8 @@ class RevisitSighting(object):
         return command
 
     def _send_goal(self, percepts):
-        if percepts.map is not self._map:
-            self._map = percepts.map
-            self.navigator.set_map(self._map.data, self._map.resolution, self._map.origin)
-        x, y = self.target.x, self.target.y
-        goal = open_point_near(self.navigator.costmap, x, y, self.snap_radius) or (x, y)
+        self._use_map(percepts.map)
+        goal = self._goal_point(self.target)
         pose = percepts.pose
         yaw = math.atan2(goal[1] - pose[1], goal[0] - pose[0])
         self.navigator.set_goal((goal[0], goal[1], yaw), pose, percepts.time)

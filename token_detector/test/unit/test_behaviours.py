@@ -309,6 +309,18 @@ def test_revisit_sighting_drives_along_the_corridor_to_it():
     assert sightings.sightings[0].attempts == 0
 
 
+def test_revisit_sighting_picks_the_nearest_along_the_corridors():
+    # Two corridors, below and above a wall along y = 0 that ends at x = 2.45.
+    u_map = corridor_map(width=1.4)
+    u_map.data[13:16, :50] = 100
+    sightings = Sightings()
+    seen(sightings, 0.3, 0.55)      # 0.8 m away through the wall, 5 m round it
+    seen(sightings, 2.0, -0.25)     # 1.7 m along the corridor
+    revisit = RevisitSighting(sightings)
+    assert revisit.applicable(Percepts(pose=(0.3, -0.25, 0.0), map=u_map))
+    assert (revisit.target.x, revisit.target.y) == (2.0, -0.25)
+
+
 def test_an_unreachable_sighting_counts_as_an_attempt():
     sightings = Sightings(max_attempts=1)
     seen(sightings, 2.0, 0.0)
