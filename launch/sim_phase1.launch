@@ -7,6 +7,7 @@
   <arg name="seed" default="0" doc="Seed of the simulator's noise"/>
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
+  <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -21,6 +22,7 @@
     <arg name="num_tokens" value="$(arg num_tokens)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
     <arg name="skip_roundtrip" value="$(arg skip_roundtrip)"/>
+    <arg name="debug" value="$(arg debug)"/>
     <arg name="shutdown_when_finished" value="true"/>
   </include>
 </launch>

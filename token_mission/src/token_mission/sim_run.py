@@ -138,8 +138,11 @@ class MissionError(Exception):
     """The mission cannot go on (an unknown world, phase 1 left no map or tokens)."""
 
 
-def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None):
+def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
+               debug=False):
     """Phase 1 on world into output_dir (map, tokens, recording.json, phase1.log); a RunResult.
+
+    debug: token_detector logs its active behaviour as it changes.
 
     The recording starts afresh: a stale run must not be mistaken for this one.
     """
@@ -150,7 +153,7 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
         os.remove(recording)
     return run_phase('phase1', 'sim_phase1.launch',
                      {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
-                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower()},
+                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower()},
                      output_dir, speed, timeout, progress)
 
 
@@ -197,16 +200,18 @@ def kidnapped_start(world, distances, seed):
 
 
 def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(3600.0, 1800.0),
-                echo=print, progress=progress_lines):
+                echo=print, progress=progress_lines, debug=False):
     """Phase 1, a kidnapped phase 2 and the report in output_dir; the report dict.
 
     timeout: sim seconds for phase 1 and for phase 2; echo: where the
-    mission's own lines go; progress: filter of the phases' output lines.
+    mission's own lines go; progress: filter of the phases' output lines;
+    debug: phase 1 logs its active behaviour (in phase1.log).
     """
     world = resolve_world(world_name, worlds_dir())
     echo('[mission] world %s: %d tokens, output in %s' % (world_name, len(world.tokens), output_dir))
     echo('[mission] phase 1: mapping round trip, then token search')
-    result = run_phase1(world_name, len(world.tokens), output_dir, speed, timeout[0], seed, rviz, progress)
+    result = run_phase1(world_name, len(world.tokens), output_dir, speed, timeout[0], seed, rviz, progress,
+                        debug)
     echo('[mission] phase 1 %s after %.0f s wall; log %s' % (
         'done' if result.stopped_by_itself else 'stopped at the timeout', result.wall_time, result.log_path))
     distances = phase1_distances(output_dir)
