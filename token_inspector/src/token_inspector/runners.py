@@ -13,19 +13,36 @@ until the token is visited.
 ``WallFollowerRunner`` is an ordered list of behaviours, highest priority
 first, each with ``applicable(percepts)`` and ``act(percepts)``:
 
-1. TurnTowardsGoal: once per start, turn on the spot to face the goal;
+1. TurnTowardsGoal: once per start, turn on the spot to face the goal,
+   the way round whose sweep the scan shows clear (none if neither is);
 2. TurnTowardsWall, 3. FollowWall: phase 1's left-wall following
    (token_detector.wall_following) with a larger wall distance, so that
    move_base does not start its next try inside the walls' inflated cost;
    both stand back while the goal is straight ahead, near and clear;
 4. TowardsGoal: otherwise steer straight for the goal.
 
+A recovery often starts where move_base gave up, next to a wall, and the
+wall laws look only at the left side and the front cone; in contact the
+wall is nearer than the LDS-01's 12 cm minimum range and its nearest part
+drops out of the scan. So every command passes two checks: the forward
+speed is capped by phase 1's free_speed (the straight run the footprint
+has left, percepts.free_ahead), as phase 1's WallFollower does, and the
+footprint's motion over the next ``CHECK_TIME`` must keep clear of the
+scan points (grid_move_base's check, which lets a robot already too
+close move only away); else the robot only turns, or else drives slowly
+straight ahead or back, whichever gets the footprint farther from the
+scan points, until it has room to turn; or stands.
+
 Percepts are token_detector.percepts.Percepts with ``pose`` in the map frame.
 """
 
 import math
 
+import numpy as np
+
 from current_pos.planar import normalize_angle
+from grid_move_base.dynamic_window import DynamicWindowController, footprint_clearance
+from grid_move_base.recovery import CHECK_TIME
 
 from token_detector.behaviours import Arbiter
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
@@ -106,12 +123,18 @@ class MoveBaseRunner(object):
         return self._state
 
 
+NO_OBSTACLES = np.zeros((0, 2))
+LIDAR_IN_BASE = (-0.032, 0.0, 0.0)   # base_scan's (x, y, yaw) in base_footprint (Burger URDF)
+ESCAPE_SPEED = 0.05   # m/s, straight ahead or back to get room when no wanted motion is safe
+
+
 class Target(object):
     """The goal the WallFollowerRunner's behaviours share, and where it lies from the robot."""
 
     def __init__(self):
         self.xy = None
         self.aligned = False   # TurnTowardsGoal has done its turn since the last start
+        self.obstacles = NO_OBSTACLES   # the latest scan's points in base_footprint
 
     def distance(self, pose):
         return distance(pose, self.xy)
@@ -122,12 +145,25 @@ class Target(object):
 
 
 class TurnTowardsGoal(object):
-    """Right after a start, turn on the spot until facing the goal."""
+    """Right after a start, turn on the spot until facing the goal.
 
-    def __init__(self, target, tolerance=0.15, k_turn=2.0):
+    The footprint circle sits 3.2 cm behind the wheel axle, so a turn on the
+    spot swings it round: with a wall close behind or beside, one way round
+    (or both) presses it into the wall, the robot stalls and would push for
+    the whole recovery. The turn goes the short way if grid_move_base's
+    turn check finds its sweep clear of the scan points, else the long way;
+    with no clear way it is done, and the wall behaviours drive on from
+    where the robot stands.
+
+    turn_check: an object with ``turn_is_safe(angle, obstacles)``
+        (grid_move_base's DynamicWindowController, the Burger's footprint).
+    """
+
+    def __init__(self, target, tolerance=0.15, k_turn=2.0, turn_check=None):
         self.target = target
         self.tolerance = float(tolerance)
         self.k_turn = float(k_turn)
+        self.turn_check = turn_check or DynamicWindowController()
 
     def applicable(self, percepts):
         return not self.target.aligned and percepts.pose is not None
@@ -137,7 +173,11 @@ class TurnTowardsGoal(object):
         if abs(bearing) <= self.tolerance:
             self.target.aligned = True
             return 0.0, 0.0
-        return limit_command(0.0, self.k_turn * bearing)
+        for angle in (bearing, bearing - math.copysign(2.0 * math.pi, bearing)):
+            if self.turn_check.turn_is_safe(angle, self.target.obstacles):
+                return limit_command(0.0, self.k_turn * angle)
+        self.target.aligned = True
+        return 0.0, 0.0
 
 
 class UnlessGoalAhead(object):
@@ -204,8 +244,11 @@ class WallFollowerRunner(object):
     def __init__(self, wall_params=None, align_tolerance=0.15, near=0.5):
         self.target = Target()
         params = wall_params or phase2_wall_params()
+        self.params = params
+        self.motion_check = DynamicWindowController()
+        self.escape = 0.0   # the straight way out being driven (+1 ahead, -1 back, 0 none)
         self.arbiter = Arbiter([
-            TurnTowardsGoal(self.target, align_tolerance),
+            TurnTowardsGoal(self.target, align_tolerance, turn_check=self.motion_check),
             UnlessGoalAhead(TurnTowardsWall(params), self.target, near),
             UnlessGoalAhead(FollowWall(params), self.target, near),
             TowardsGoal(self.target, params),
@@ -215,12 +258,41 @@ class WallFollowerRunner(object):
         """A new goal, or a new takeover for the same goal: face it first."""
         self.target.xy = (float(goal_xy[0]), float(goal_xy[1]))
         self.target.aligned = False
+        self.escape = 0.0
 
     @property
     def active(self):
         """The behaviour that gave the last command (None before any)."""
         return self.arbiter.active
 
-    def step(self, percepts):
-        """(linear, angular) for one control step."""
-        return self.arbiter.step(percepts)
+    def step(self, percepts, obstacles=NO_OBSTACLES):
+        """(linear, angular) for one control step.
+
+        obstacles: (N, 2) points of the scan in base_footprint
+        (grid_move_base.scan.scan_points), which every motion is checked against.
+        """
+        self.target.obstacles = obstacles
+        linear, angular = self.arbiter.step(percepts)
+        linear = min(linear, self.params.free_speed(percepts.free_ahead))
+        check = self.motion_check.motion_is_safe
+        if check(linear, angular, CHECK_TIME, obstacles):
+            self.escape = 0.0
+            return linear, angular
+        if angular and check(0.0, angular, CHECK_TIME, obstacles):
+            self.escape = 0.0
+            return 0.0, angular
+        # Once chosen, the way out is kept: with the LDS-01's +-1.5 cm noise the two ways
+        # often look alike, and choosing anew each step would only rock the robot.
+        if not self.escape:
+            self.escape = self._escape_way(obstacles)
+        if check(self.escape * ESCAPE_SPEED, 0.0, CHECK_TIME, obstacles):
+            return self.escape * ESCAPE_SPEED, 0.0
+        self.escape = 0.0
+        return 0.0, 0.0
+
+    def _escape_way(self, obstacles):
+        """+1 (ahead) or -1 (back), whichever straight run leaves the footprint farther from the scan points."""
+        p = self.motion_check.p
+        ends = [footprint_clearance(obstacles, way * ESCAPE_SPEED * CHECK_TIME, 0.0, 0.0,
+                                    p["footprint_offset"], p["robot_radius"]) for way in (1.0, -1.0)]
+        return 1.0 if ends[0] >= ends[1] else -1.0

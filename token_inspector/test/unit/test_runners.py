@@ -1,9 +1,17 @@
-"""MoveBaseRunner's decisions and the WallFollowerRunner's behaviours on hand-made inputs."""
+"""MoveBaseRunner's decisions and the WallFollowerRunner's behaviours, on hand-made inputs and
+closed loop on labyrinth_sim's Robot and Lidar in a real lab map."""
 import math
+import os
 
+import numpy as np
 import pytest
 
-from token_detector.percepts import Percepts, WallPoint
+from grid_move_base.scan import scan_points
+from labyrinth_sim import lidar as lidar_module
+from labyrinth_sim.lidar import Lidar
+from labyrinth_sim.robot import OdometryDrift, Robot
+from labyrinth_sim.world_loaders import load_world
+from token_detector.percepts import Percepts, WallPoint, percepts_from_scan
 from token_inspector.runners import (GAVE_UP, REACHED, RECOVER, SEND_GOAL, WAIT, FollowWall,
                                      MoveBaseRunner, TowardsGoal, TurnTowardsGoal,
                                      TurnTowardsWall, WallFollowerRunner,
@@ -138,3 +146,84 @@ def test_towards_goal_stops_on_the_goal_and_turns_to_it():
 def test_wall_distance_is_larger_than_phase_one():
     params = phase2_wall_params()
     assert params.wall_distance > 0.20 and params.detection_distance > params.wall_distance
+
+
+def wall_along(y):
+    """Scan points (base_footprint) of a straight wall along the robot's heading at lateral y."""
+    xs = np.linspace(-0.6, 0.6, 121)
+    return np.stack([xs, np.full_like(xs, y)], axis=1)
+
+
+def test_turn_towards_goal_goes_the_long_way_when_the_short_one_swings_into_a_wall():
+    # Footprint centre 3.2 cm behind the axle: turning left by 1.95 rad swings it into a post
+    # 12.5 cm behind-right of the LiDAR; the right turn round keeps it clear.
+    bearing = 1.95
+    post = np.array([[0.125 * math.cos(math.radians(-130.0)) - 0.032,
+                      0.125 * math.sin(math.radians(-130.0))]])
+    runner = WallFollowerRunner()
+    runner.start((2.0 * math.cos(bearing), 2.0 * math.sin(bearing)))
+    linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)), post)
+    assert kinds(runner) is TurnTowardsGoal
+    assert linear == 0.0 and angular < 0.0
+    linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)))
+    assert angular > 0.0                    # nothing in the way: the short way
+
+
+def test_turn_towards_goal_gives_up_the_turn_between_two_walls():
+    runner = WallFollowerRunner()
+    runner.start((0.0, 2.0))
+    walls = np.vstack([wall_along(-0.13), wall_along(0.13)])
+    runner.step(wall_on_left((0.0, 0.0, 0.0)), walls)
+    assert runner.target.aligned            # no turn: the wall behaviours take over
+    linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)), walls)
+    assert kinds(runner) is not TurnTowardsGoal
+
+
+def test_wall_follower_runner_does_not_drive_into_a_wall_end_beside_the_front_cone():
+    # A wall end 25 degrees off the nose, 0.25 m ahead: outside the front cone, in the footprint's way.
+    runner = WallFollowerRunner()
+    runner.start((3.0, 0.0))
+    runner.target.aligned = True
+    percepts = Percepts(pose=(0.0, 0.0, 0.0), free_ahead=0.0)
+    linear, _ = runner.step(percepts)
+    assert linear == 0.0
+
+
+LAB_MAP = os.path.join(os.path.dirname(__file__), "..", "..", "..", "maps", "lab", "5token_full",
+                       "saved-map.yaml")
+TOKEN_4 = (0.746, -0.163)
+
+
+def drive_wall_follower_runner(world, pose, goal, duration=60.0, control_period=0.1):
+    """Closed loop as the inspector runs it: (bumps, final pose); stops on the goal (5 cm)."""
+    robot = Robot(world, pose=pose, drift=OdometryDrift.perfect())
+    lidar = Lidar(world, seed=0)
+    runner = WallFollowerRunner()
+    runner.start(goal)
+    next_scan = 0.0
+    while robot.time < duration and math.hypot(robot.pose[0] - goal[0], robot.pose[1] - goal[1]) > 0.05:
+        if robot.time >= next_scan - 1e-9:
+            ranges = lidar.scan(robot.pose)
+            next_scan += 1.0 / lidar_module.SCAN_RATE
+        percepts = percepts_from_scan(ranges, lidar_module.ANGLE_MIN, lidar_module.ANGLE_INCREMENT,
+                                      lidar_module.RANGE_MIN, pose=robot.pose)
+        obstacles = scan_points(ranges, lidar_module.ANGLE_MIN, lidar_module.ANGLE_INCREMENT,
+                                lidar_module.RANGE_MIN, lidar_module.RANGE_MAX,
+                                (lidar.mount[0], lidar.mount[1], 0.0))
+        robot.command(*runner.step(percepts, obstacles))
+        robot.step(control_period)
+    return robot.bumps, robot.pose
+
+
+@pytest.mark.parametrize("pose", [
+    (0.535, -0.240, -2.857),   # where the 5token_full run pressed into the wall for 1128 steps
+    (0.344, -0.246, -1.080),
+    (0.161, -0.249, -2.364),
+    (0.714, 0.439, 0.230),
+])
+def test_wall_follower_runner_from_beside_a_wall_reaches_the_token_without_contact(pose):
+    # Starts 1-3 cm from a wall, as after a move_base abort: turning on the spot towards the goal,
+    # or the wall law's turn, swung the footprint into the wall until the recovery time ran out.
+    bumps, end = drive_wall_follower_runner(load_world(LAB_MAP), pose, TOKEN_4)
+    assert bumps == 0
+    assert math.hypot(end[0] - TOKEN_4[0], end[1] - TOKEN_4[1]) <= 0.05
