@@ -1,6 +1,7 @@
 # move_base-like parameters of grid_move_base (the same defaults are in the code).
 base_frame: base_footprint
 global_frame: map
+odom_frame: odom             # the pose is the latest map -> odom composed with the latest odom -> base
 controller_frequency: 10.0    # Hz
 planner_frequency: 0.5        # Hz of periodic replanning
 controller_patience: 3.0      # s blocked before replanning around the scan, then recoveries
