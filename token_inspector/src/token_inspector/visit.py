@@ -10,7 +10,11 @@ Two independent signs count:
   the token's side (10 cm paper: 5 cm) of its centre. The circle inscribed
   in the square is used because the token's orientation is not recorded.
 
-Both use the localized pose in the map frame, as the token positions do.
+Both use the localized pose in the map frame, as the token positions do,
+and only a recent one: pose_tf has come up to a second late (amcl's
+map -> odom lagging on a busy machine), and with the yaw a radian behind
+in a turn on the spot the Pixy's view point was put on the goal while the
+Pixy saw the neighbouring token the robot was leaving.
 """
 
 import math
@@ -19,6 +23,7 @@ from token_detector.pixy_detector import PIXY_FORWARD
 
 TOKEN_HALF_SIZE = 0.05   # m, half the side of a 10 x 10 cm token
 PIXY_MATCH = 0.10        # m, Pixy view centre to token centre for "this token"
+MAX_POSE_AGE = 0.2       # s; at 2.84 rad/s an older pose's Pixy view point is 5 cm off
 
 
 def pixy_point(pose, forward=PIXY_FORWARD):
@@ -38,16 +43,22 @@ class VisitCheck(object):
     pixy_match: Pixy-view-to-centre distance within which a Pixy sighting is
         taken to be the goal token.
     pixy_forward: Pixy view centre ahead of base_footprint (m).
+    max_pose_age: a pose older than this (s) tells nothing.
     """
 
-    def __init__(self, extent=TOKEN_HALF_SIZE, pixy_match=PIXY_MATCH, pixy_forward=PIXY_FORWARD):
+    def __init__(self, extent=TOKEN_HALF_SIZE, pixy_match=PIXY_MATCH, pixy_forward=PIXY_FORWARD,
+                 max_pose_age=MAX_POSE_AGE):
         self.extent = float(extent)
         self.pixy_match = float(pixy_match)
         self.pixy_forward = float(pixy_forward)
+        self.max_pose_age = float(max_pose_age)
 
-    def reason(self, pose, token_xy, pixy_on_token):
-        """'pixy' or 'base' when the robot stands on the token, else None."""
-        if pose is None:
+    def reason(self, pose, token_xy, pixy_on_token, pose_age=0.0):
+        """'pixy' or 'base' when the robot stands on the token, else None.
+
+        pose_age: s since the pose was the robot's (now minus its stamp).
+        """
+        if pose is None or pose_age > self.max_pose_age:
             return None
         if pixy_on_token and base_on_token(pixy_point(pose, self.pixy_forward), token_xy,
                                            self.pixy_match):
@@ -56,5 +67,5 @@ class VisitCheck(object):
             return "base"
         return None
 
-    def visited(self, pose, token_xy, pixy_on_token):
-        return self.reason(pose, token_xy, pixy_on_token) is not None
+    def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):
+        return self.reason(pose, token_xy, pixy_on_token, pose_age) is not None

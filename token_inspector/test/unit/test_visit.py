@@ -39,3 +39,12 @@ def test_pixy_sighting_of_another_token_does_not_count():
 
 def test_unknown_pose_is_never_a_visit():
     assert not VisitCheck().visited(None, (0.0, 0.0), pixy_on_token=True)
+
+
+def test_a_stale_pose_is_never_a_visit():
+    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2)
+    # Pixy sighting, the view point on the goal by a pose 0.5 s old (in a turn on the spot its
+    # yaw was a radian behind and the Pixy saw the token the robot was leaving): no visit.
+    assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.5) is None
+    assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=0.5) is None
+    assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.1) == "pixy"
