@@ -74,8 +74,9 @@ def traversable_cells(costmap, start_cell, escape_radius):
     open_cells = costmap.costs < INSCRIBED
     radius = int(math.ceil(escape_radius / costmap.resolution))
     r0, c0 = start_cell
-    rows = slice(max(r0 - radius, 0), r0 + radius + 1)
-    cols = slice(max(c0 - radius, 0), c0 + radius + 1)
+    # Clipped to the grid: a slice past the edge selects fewer cells than mgrid makes.
+    rows = slice(max(r0 - radius, 0), min(r0 + radius + 1, costmap.shape[0]))
+    cols = slice(max(c0 - radius, 0), min(c0 + radius + 1, costmap.shape[1]))
     rr, cc = np.mgrid[rows, cols]
     near = (rr - r0) ** 2 + (cc - c0) ** 2 <= radius ** 2
     open_cells[rows, cols] |= near & (costmap.costs[rows, cols] < LETHAL)

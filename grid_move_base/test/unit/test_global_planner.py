@@ -20,6 +20,15 @@ def test_straight_line_in_open_room():
     assert length == pytest.approx(math.hypot(1.9, 1.5), rel=0.01)
 
 
+def test_a_start_near_the_grid_edge_plans():
+    # A narrow grid: the start's escape disc reaches past its top and bottom rows.
+    grid = np.zeros((8, 60), dtype=np.int8)
+    grid[0, :] = grid[-1, :] = grid[:, 0] = grid[:, -1] = 100
+    cm = costmap.costmap_from_occupancy(grid, 0.05, (0.0, 0.0, 0.0))
+    path, length = make_plan(cm, (0.3, 0.2), (2.5, 0.2), inscribed_radius=0.05)
+    assert length == pytest.approx(2.2, rel=0.01)
+
+
 def test_bad_goals_have_reasons():
     grid = open_room()
     grid[30, :] = 100   # seals the top half off
