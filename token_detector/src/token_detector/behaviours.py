@@ -22,10 +22,11 @@ import math
 import numpy as np
 
 from current_pos.planar import compose, inverse
-from grid_move_base.costmap import INSCRIBED
+from grid_move_base.costmap import INSCRIBED, LETHAL
 from grid_move_base.geodesic import costmap_free_space, distance_at, geodesic_distances
 from grid_move_base.navigator import ACTIVE, Navigator
 
+from token_detector.percepts import BASE_SCAN
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
 from token_detector.wall_following import (FindWall, WallFollower, WallFollowingParams, clamp,
@@ -312,6 +313,31 @@ def open_point_near(costmap, x, y, radius):
     return costmap.cell_to_world(int(rr.flat[best]), int(cc.flat[best]))
 
 
+# The LDS-01 returns nothing nearer than 12 cm, and the footprint's edge is
+# 10.5 cm from it: a wall the robot touches, or all but touches, is missing
+# from the scan. The map's walls stand in for it there.
+BLIND_RANGE = 0.13
+
+
+def blind_zone_walls(costmap, lidar, reference, blind_range=BLIND_RANGE):
+    """The costmap's obstacle cells within blind_range of the LiDAR's map (x, y).
+
+    As points in the base frame at the map pose reference, the frame the
+    scan's points are in (its pose when taken).
+    """
+    row, col = costmap.world_to_cell(lidar[0], lidar[1])
+    reach = int(math.ceil(blind_range / costmap.resolution)) + 1
+    rows = np.arange(max(row - reach, 0), min(row + reach + 1, costmap.shape[0]))
+    cols = np.arange(max(col - reach, 0), min(col + reach + 1, costmap.shape[1]))
+    rr, cc = np.meshgrid(rows, cols, indexing="ij")
+    walls = costmap.costs[rr, cc] == LETHAL
+    xs, ys = costmap.cell_to_world(rr[walls], cc[walls])
+    near = np.hypot(xs - lidar[0], ys - lidar[1]) <= blind_range
+    dx, dy = xs[near] - reference[0], ys[near] - reference[1]
+    c, s = math.cos(reference[2]), math.sin(reference[2])
+    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=1)
+
+
 class RevisitSighting(object):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
@@ -329,7 +355,8 @@ class RevisitSighting(object):
     within snap_radius where the robot's centre may be. While higher
     behaviours drive, the navigator's clocks (replanning, progress) stand
     still, so after a break of more than resume_after seconds the goal is
-    sent afresh, on the latest map. max_speed caps the navigator's forward
+    sent afresh, on the latest map. The navigator sees the scan and, where
+    the LiDAR is blind (BLIND_RANGE), the map's walls. max_speed caps the navigator's forward
     speed (the Burger's 0.22 m/s, as move_base drives in phase 2);
     control_period is the navigator's time step when it (re)starts.
     """
@@ -389,7 +416,10 @@ class RevisitSighting(object):
         self._last_time = now
         command = (0.0, 0.0)
         if self.navigator.state == ACTIVE:
-            command = self.navigator.update(percepts.pose, percepts.obstacles, now, dt,
+            pose = percepts.pose
+            lidar = compose(pose, BASE_SCAN)
+            blind = blind_zone_walls(self.navigator.costmap, lidar, percepts.scan_pose or pose)
+            command = self.navigator.update(pose, np.vstack([percepts.obstacles, blind]), now, dt,
                                             percepts.scan_pose)
         if self.navigator.state != ACTIVE:
             self.target.attempts += 1

@@ -8,10 +8,11 @@ import pytest
 from current_pos.planar import compose, inverse
 from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
 from map_files.map_io import OccupancyMap
-from token_detector.behaviours import (Arbiter, CaptureToken, MoveTowardsToken, RevisitSighting,
-                                       StepOntoToken, TokenPass, mapping_behaviours,
-                                       open_point_near, search_behaviours)
-from token_detector.percepts import Detection, Percepts, WallPoint
+from token_detector.behaviours import (BLIND_RANGE, Arbiter, CaptureToken, MoveTowardsToken,
+                                       RevisitSighting, StepOntoToken, TokenPass,
+                                       blind_zone_walls, mapping_behaviours, open_point_near,
+                                       search_behaviours)
+from token_detector.percepts import BASE_SCAN, Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.token_registry import Token, TokenRegistry
@@ -344,3 +345,49 @@ def test_search_revisits_sightings_between_the_camera_and_the_wall_follower():
     search = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=Sightings())
     assert [type(b) for b in search] == [StepOntoToken, CaptureToken, MoveTowardsToken,
                                          RevisitSighting, WallFollower, FindWall]
+
+
+def scan_of(slam_map, pose, range_min=0.12):
+    """Base-frame points of the map's walls the LiDAR at pose would return (not nearer than range_min)."""
+    rows, cols = np.nonzero(slam_map.data == 100)
+    xs = slam_map.origin[0] + (cols + 0.5) * slam_map.resolution
+    ys = slam_map.origin[1] + (rows + 0.5) * slam_map.resolution
+    lx, ly, _ = compose(pose, BASE_SCAN)
+    seen = np.hypot(xs - lx, ys - ly) >= range_min
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    dx, dy = xs[seen] - pose[0], ys[seen] - pose[1]
+    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=1)
+
+
+def test_walls_the_lidar_cannot_see_come_from_the_map():
+    slam_map = corridor_map()
+    costmap = costmap_from_occupancy(slam_map.data, 0.05, slam_map.origin)
+    # LiDAR 11 cm below the centres of the top wall's cells (y = 0.325).
+    near = blind_zone_walls(costmap, (1.0, 0.215), (1.032, 0.215, 0.0))
+    assert len(near) and np.all(np.hypot(near[:, 0] + 0.032, near[:, 1]) <= BLIND_RANGE + 1e-9)
+    assert np.allclose(near[:, 1], 0.11)
+    assert len(blind_zone_walls(costmap, (1.0, 0.0), (1.032, 0.0, 0.0))) == 0
+
+
+def test_revisit_sighting_shows_the_navigator_the_walls_the_lidar_cannot_see():
+    # Lab world, 2142 s into a search: a wall corner 12 cm from the LiDAR,
+    # inside the LDS-01's minimum range, was missing from the scan and the
+    # local controller drove into it.
+    slam_map = corridor_map()
+    sightings = Sightings()
+    seen(sightings, 2.5, 0.0)
+    revisit = RevisitSighting(sightings)
+    seen_by_navigator = []
+    update = revisit.navigator.update
+    revisit.navigator.update = lambda pose, obstacles, *others: (
+        seen_by_navigator.append(obstacles), update(pose, obstacles, *others))[1]
+    # LiDAR 11.5 cm from the centres of the top wall's cells (y = 0.325).
+    pose = (0.8, 0.21, 0.0)
+    scan = scan_of(slam_map, pose)
+    snapshot = Percepts(pose=pose, map=slam_map, obstacles=scan)
+    assert revisit.applicable(snapshot)
+    revisit.act(snapshot)
+    (obstacles,) = seen_by_navigator
+    extra = obstacles[len(scan):]
+    assert len(extra) and np.allclose(extra[:, 1], 0.115)
+    assert np.all(np.hypot(extra[:, 0] + 0.032, extra[:, 1]) <= BLIND_RANGE + 1e-9)
