@@ -76,3 +76,8 @@ revisit_sighting:
   snap_radius: 0.3          # m; a sighting next to a wall moves this far at most to a reachable goal
   resume_after: 0.5         # s of other behaviours after which the goal is sent afresh
   max_speed: 0.22           # m/s, the Burger's (move_base's speed in phase 2)
+  # The navigator runs in this node's control loop: fewer rollouts than
+  # move_base's 12 x 15 and rarer replans keep a step short (see RevisitSighting).
+  vx_samples: 6
+  vth_samples: 9
+  planner_period: 10.0      # s between replans (and whenever the robot strays from the plan)

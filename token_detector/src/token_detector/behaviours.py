@@ -359,15 +359,27 @@ class RevisitSighting(object):
     the LiDAR is blind (BLIND_RANGE), the map's walls. max_speed caps the navigator's forward
     speed (the Burger's 0.22 m/s, as move_base drives in phase 2);
     control_period is the navigator's time step when it (re)starts.
+
+    The navigator runs in the control loop, which at the simulator's 6x
+    must take under 17 ms a step, while the camera and the Pixy share the
+    node: move_base's 12 x 15 rollouts took 10 ms a step in the median and
+    43 ms in the 90th percentile on the lab map, 6 x 9 take 2.5 and 9 ms
+    (vx_samples, vth_samples), with the same path. A replan costs 0.1-0.3 s,
+    and the SLAM map hardly changes once mapped, so it replans every
+    planner_period seconds (move_base's 2 s would be a replan every third
+    of a second at 6x) and whenever the robot strays from the plan.
     """
 
     def __init__(self, sightings, snap_radius=0.3, resume_after=0.5, max_speed=0.22,
-                 control_period=0.1):
+                 control_period=0.1, vx_samples=6, vth_samples=9, planner_period=10.0):
         self.sightings = sightings
         self.snap_radius = float(snap_radius)
         self.resume_after = float(resume_after)
         self.control_period = float(control_period)
-        self.navigator = Navigator(controller_params={"max_vel_x": float(max_speed)})
+        self.navigator = Navigator(
+            controller_params={"max_vel_x": float(max_speed), "vx_samples": int(vx_samples),
+                               "vth_samples": int(vth_samples)},
+            planner_period=float(planner_period))
         self.target = None
         self._map = None
         self._last_time = None
