@@ -28,5 +28,4 @@ token_extent: 0.05            # m, base within this of the centre (half a 10 cm 
 pixy_match: 0.10              # m, Pixy view centre within this of the goal = the goal token
 pixy_forward: 0.09            # m, Pixy view centre ahead of base_footprint
 max_pose_age: 0.2             # s; an older pose_tf (or move_base feedback) judges no visit
-pixy_empty_limit: 5           # (seed) empty Pixy messages in a row end "on token"
 pixy_signature: 1             # colour signature the token was trained as

@@ -11,13 +11,18 @@ Two independent signs count:
   in the square is used because the token's orientation is not recorded.
 
 Both use the localized pose in the map frame, as the token positions do,
-and only a recent one: pose_tf has come up to a second late (amcl's
-map -> odom lagging on a busy machine), and with the yaw a radian behind
-in a turn on the spot the Pixy's view point was put on the goal while the
-Pixy saw the neighbouring token the robot was leaving.
+and only one of the right time: pose_tf has come up to a second late
+(amcl's map -> odom lagging on a busy machine), and with the yaw a radian
+behind in a turn on the spot the Pixy's view point was put on the goal
+while the Pixy saw the neighbouring token the robot was leaving. The base
+check takes a pose at most ``max_pose_age`` old; a Pixy sighting is
+judged with the pose stamped nearest the sighting (``PoseHistory``), at
+most ``max_pose_age`` from it.
 """
 
+import collections
 import math
+import threading
 
 from token_detector.pixy_detector import PIXY_FORWARD
 
@@ -67,5 +72,46 @@ class VisitCheck(object):
             return "base"
         return None
 
+    def judge(self, token_xy, now, sighting, history, latest):
+        """'pixy' or 'base' when the robot stands on the token at time now (s), else None.
+
+        sighting: stamp of the latest Pixy message that saw a token (None:
+            none yet); it counts while at most max_pose_age old, judged with
+            the pose history stamped nearest it.
+        history: a PoseHistory.
+        latest: (pose, stamp) of each pose source's newest pose, for the base.
+        """
+        if sighting is not None and now - sighting <= self.max_pose_age:
+            found = history.near(sighting)
+            if found is not None and self.reason(found[1], token_xy, True, abs(found[0] - sighting)):
+                return "pixy"
+        for pose, stamp in latest:
+            if pose is not None and self.reason(pose, token_xy, False, now - stamp):
+                return "base"
+        return None
+
     def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         return self.reason(pose, token_xy, pixy_on_token, pose_age) is not None
+
+
+class PoseHistory(object):
+    """The robot's stamped poses of the last ``span`` seconds, from any source, thread-safe."""
+
+    def __init__(self, span=2.0):
+        self.span = float(span)
+        self._poses = collections.deque()
+        self._lock = threading.Lock()
+
+    def add(self, stamp, pose):
+        with self._lock:
+            self._poses.append((float(stamp), pose))
+            # The sources' stamps interleave out of order: filter rather than pop from the left.
+            oldest = max(when for when, _ in self._poses) - self.span
+            self._poses = collections.deque(item for item in self._poses if item[0] >= oldest)
+
+    def near(self, stamp):
+        """(stamp, pose) stamped nearest stamp, None while there is none."""
+        with self._lock:
+            if not self._poses:
+                return None
+            return min(self._poses, key=lambda item: abs(item[0] - stamp))

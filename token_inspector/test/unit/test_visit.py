@@ -1,7 +1,7 @@
 """A token is visited only when the robot stands on it."""
 import math
 
-from token_inspector.visit import VisitCheck, base_on_token, pixy_point
+from token_inspector.visit import PoseHistory, VisitCheck, base_on_token, pixy_point
 
 
 def test_pixy_point_is_ahead_of_the_base():
@@ -48,3 +48,32 @@ def test_a_stale_pose_is_never_a_visit():
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.5) is None
     assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=0.5) is None
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.1) == "pixy"
+
+
+def test_pose_history_finds_the_pose_of_a_stamp_from_either_source():
+    history = PoseHistory(span=1.0)
+    assert history.near(5.0) is None
+    history.add(4.0, "odometry at 4.0")
+    history.add(4.95, "feedback at 4.95")   # a fresh source
+    history.add(4.1, "odometry at 4.1")     # a late one, out of order
+    assert history.near(5.0) == (4.95, "feedback at 4.95")
+    assert history.near(4.06) == (4.1, "odometry at 4.1")
+    history.add(5.5, "feedback at 5.5")      # poses more than a span older than the newest go
+    assert history.near(3.0) == (4.95, "feedback at 4.95")
+
+
+def test_a_sighting_is_judged_with_the_pose_of_its_time():
+    # 5token_full run 8: leaving token 4 in a turn on the spot the Pixy saw token 4 again; pose_tf,
+    # 0.5 s late and its yaw a radian behind, put the view point on the next goal, token 1.
+    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2)
+    goal = (0.85, 0.085)
+    history = PoseHistory()
+    late_pose_tf = (0.768, -0.078, 0.963)     # the pose of t = 16.6 s
+    history.add(16.6, late_pose_tf)
+    history.add(17.15, (0.736, -0.069, -0.48))  # move_base feedback, the pose of the sighting
+    assert math.hypot(*[a - b for a, b in zip(pixy_point(late_pose_tf), goal)]) < 0.10
+    assert check.judge(goal, 17.2, 17.17, history, [(late_pose_tf, 17.17)]) is None
+    # Facing the goal at the sighting: a visit; an old sighting is none.
+    history.add(17.18, (0.80, 0.02, math.atan2(0.065, 0.05)))
+    assert check.judge(goal, 17.25, 17.18, history, []) == "pixy"
+    assert check.judge(goal, 17.5, 17.18, history, []) is None
