@@ -34,6 +34,10 @@ PIXY = PixyModel()
 # The Pixy detector keeps "on token" through a few empty driver messages, so
 # a report may come this long (s) after the last true sighting.
 SIGHTING_GRACE = 0.3
+# The truth comes at 30 Hz, the Pixy at 50 Hz: a sighting between two truth samples shows only
+# in the sample after it, which may come after the report (7token_round run 8, seed 100: a view
+# 8.8 cm from the centre saw the edge at 24.84 s, reported at 24.86 s, truth at 24.83 and 24.87 s).
+TRUTH_PERIOD = 1.0 / 30.0
 START_CLEARANCE = 0.05   # m between the robot's footprint and any wall at the start
 FOOTPRINT_RADIUS = 0.105
 FOOTPRINT_OFFSET = -0.032   # footprint centre ahead of base_footprint
@@ -175,7 +179,7 @@ class RunRecord(object):
         """
         return [name for stamp, name in self.on_token
                 if not any(on_token_by_truth(pose, tokens[name]) for when, pose in self.truth
-                           if stamp - SIGHTING_GRACE <= when <= stamp)]
+                           if stamp - SIGHTING_GRACE <= when <= stamp + TRUTH_PERIOD)]
 
     def describe_visits(self, tokens):
         """Per reported token: its name and the true base and Pixy view distances (m) to it."""

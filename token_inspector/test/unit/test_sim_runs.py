@@ -49,3 +49,17 @@ def test_found_tokens_are_judged_against_the_nearest_true_token_in_the_map_frame
     assert (tokens[5].x, tokens[5].y) == pytest.approx((2.0, 0.0))
     assert tokens[5].yaw == pytest.approx(0.5 - math.pi / 2)
     assert (tokens[6].x, tokens[6].y) == pytest.approx((0.0, -1.0))
+
+
+def test_a_sighting_between_two_truth_samples_counts_by_the_sample_after_the_report():
+    # 7token_round run 8 (seed 100): the Pixy saw token 16's edge at 24.84 s, the inspector
+    # reported at 24.86 s; the truth sample at 24.83 s shows the Pixy's view just short of the
+    # edge, the one at 24.87 s on it.
+    token = Token(16, 0.0, 0.0, 0.10, 0.0)
+    record = RunRecord()
+    record.add_truth(24.83, (-0.165, 0.0, 0.0))
+    record.add_truth(24.87, (-0.155, 0.0, 0.0))
+    record.add_log(24.86, "inspector: on token 16 (pixy)")
+    assert record.unstood_tokens({16: token}) == []
+    record.add_log(26.0, "inspector: on token 16 (pixy)")   # nothing near that report
+    assert record.unstood_tokens({16: token}) == [16]
