@@ -106,6 +106,14 @@ class StepOntoToken(object):
     straight and slow, so it always makes progress until then; once
     blocked the wall follower takes over and CaptureToken registers what
     was crossed when the view has moved on.
+
+    Every Pixy sighting counts, whoever drives (it is taken in
+    ``applicable``, which the arbiter asks first every step), and each
+    comes placed where the robot was when the Pixy saw it
+    (percepts.pixy_points): one sighting a control step, placed with the
+    pose of the step, put the first and last sightings late whenever the
+    loop lagged, and the token 1-2 cm ahead of where it lies (small world
+    in a busy 6x simulation).
     """
 
     def __init__(self, token_pass, speed=0.22 / 7.0, stop_distance=0.19,
@@ -119,7 +127,13 @@ class StepOntoToken(object):
         self.min_free_ahead = float(min_free_ahead)
 
     def applicable(self, percepts):
-        if (percepts.pose is None or percepts.sectors["front"] <= self.stop_distance
+        if percepts.pose is None:
+            return False
+        for point in percepts.pixy_points:
+            if not any_registered_token_within_distance(point, percepts.tokens,
+                                                        self.duplicate_distance):
+                self.token_pass.observe(point, percepts.pose[2])
+        if (percepts.sectors["front"] <= self.stop_distance
                 or percepts.free_ahead <= self.min_free_ahead):
             return False
         view = pixy_view_point(percepts.pose, self.pixy_forward)
@@ -129,9 +143,6 @@ class StepOntoToken(object):
             view, percepts.tokens, self.duplicate_distance)
 
     def act(self, percepts):
-        if percepts.pixy_offset is not None:
-            x, y, _ = compose(percepts.pose, (percepts.pixy_offset[0], percepts.pixy_offset[1], 0.0))
-            self.token_pass.observe((x, y), percepts.pose[2])
         return self.speed, 0.0
 
 

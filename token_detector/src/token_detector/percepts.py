@@ -59,8 +59,8 @@ class Percepts(object):
     pose: robot (x, y, yaw) in the map frame, or None while unknown.
     detections: camera Detections, nearest first.
     on_token: the Pixy (debounced) reports a token under the robot.
-    pixy_offset: robot-frame (x, y) of the block in the latest Pixy message,
-        None when that message was empty.
+    pixy_points: map (x, y) of the floor under every Pixy block since the
+        last snapshot, each placed with the pose when the Pixy saw it.
     tokens: registered tokens (objects with x and y in the map frame).
     free_ahead: how far (m) the robot can drive straight ahead before its
         footprint touches a LiDAR return (see free_ahead_from_ranges),
@@ -74,7 +74,7 @@ class Percepts(object):
     """
 
     def __init__(self, sectors=None, left_wall=None, pose=None, detections=(),
-                 on_token=False, pixy_offset=None, tokens=(), free_ahead=math.inf,
+                 on_token=False, pixy_points=(), tokens=(), free_ahead=math.inf,
                  obstacles=None, scan_pose=None, map=None, time=0.0):
         self.sectors = dict((name, math.inf) for name in SECTORS)
         self.sectors.update(sectors or {})
@@ -83,7 +83,7 @@ class Percepts(object):
         self.pose = pose
         self.detections = list(detections)
         self.on_token = bool(on_token)
-        self.pixy_offset = pixy_offset
+        self.pixy_points = list(pixy_points)
         self.tokens = list(tokens)
         self.obstacles = np.zeros((0, 2)) if obstacles is None else obstacles
         self.scan_pose = scan_pose

@@ -83,12 +83,13 @@ class MissionLoop(ClosedLoop):
     def percepts(self, **others):
         detections = self.detector.detect_jpeg(
             encode_jpeg(self.renderer.render(self.world, self.robot.pose)))
-        offset = None
+        points = []
         for _ in range(self.PIXY_MESSAGES_PER_STEP):
             self.pixy_detector.update(self.pixy.read(self.robot.pose, self.world.tokens,
                                                      self.rng))
             if self.pixy_detector.last_block is not None:
-                offset = block_offset(self.pixy_detector.last_block)
+                x, y = block_offset(self.pixy_detector.last_block)
+                points.append(compose(self.map_pose(), (x, y, 0.0))[:2])
         return ClosedLoop.percepts(self, detections=detections or [],
-                                   on_token=self.pixy_detector.on_token, pixy_offset=offset,
+                                   on_token=self.pixy_detector.on_token, pixy_points=points,
                                    **others)

@@ -89,15 +89,31 @@ def test_step_onto_token_applicability():
 def test_step_onto_token_drives_slowly_straight_and_records_sightings():
     crossing = TokenPass()
     step = StepOntoToken(crossing)
-    command = step.act(Percepts(pose=(1.0, 1.0, math.pi / 2), on_token=True,
-                                pixy_offset=(0.09, 0.01)))
-    assert command == pytest.approx((0.22 / 7.0, 0.0))
-    assert crossing.sightings[0] == pytest.approx((0.99, 1.09))
-    step.act(Percepts(pose=(1.0, 1.0, math.pi / 2), on_token=True))   # empty message
-    assert len(crossing.sightings) == 1
+    free = {"front": 1.0}
+    # Two Pixy sightings since the last step, where the robot was when it saw them.
+    snapshot = Percepts(sectors=free, pose=(1.0, 1.02, math.pi / 2), on_token=True,
+                        pixy_points=[(0.99, 1.09), (0.99, 1.1)])
+    assert step.applicable(snapshot)
+    assert step.act(snapshot) == pytest.approx((0.22 / 7.0, 0.0))
+    assert crossing.sightings == [(0.99, 1.09), (0.99, 1.1)]
+    assert crossing.yaw == math.pi / 2
     # Still crossing after the debounced state dropped, until the view is past.
-    assert step.applicable(Percepts(sectors={"front": 1.0}, pose=(1.0, 1.02, math.pi / 2)))
-    assert not step.applicable(Percepts(sectors={"front": 1.0}, pose=(1.0, 1.1, math.pi / 2)))
+    assert step.applicable(Percepts(sectors=free, pose=(1.0, 1.03, math.pi / 2)))
+    assert not step.applicable(Percepts(sectors=free, pose=(1.0, 1.1, math.pi / 2)))
+
+
+def test_sightings_count_while_a_wall_ahead_stops_the_crossing():
+    # The wall follower drives on: its Pixy sightings still belong to the crossing.
+    crossing = TokenPass()
+    step = StepOntoToken(crossing)
+    blocked = Percepts(sectors={"front": 0.15}, pose=(1.0, 1.0, 0.0), on_token=True,
+                       pixy_points=[(1.09, 1.0)])
+    assert not step.applicable(blocked)
+    assert crossing.sightings == [(1.09, 1.0)]
+    # A registered token's sightings are no crossing.
+    step.applicable(Percepts(pose=(2.0, 1.0, 0.0), pixy_points=[(2.09, 1.0)],
+                             tokens=[registered(2.1, 1.0)]))
+    assert crossing.sightings == [(1.09, 1.0)]
 
 
 def test_capture_token_registers_once_when_the_crossing_is_over(tmp_path):
@@ -241,10 +257,10 @@ def test_search_priorities_on_one_snapshot():
     arbiter = Arbiter(search_behaviours(WallFollowingParams(), registry))
     wall = {"front": 1.0, "front_left": 0.23, "left": 0.2}
     snapshot = Percepts(sectors=wall, left_wall=WallPoint(0.2, math.pi / 2), pose=(0, 0, 0),
-                        detections=[detection(0.5, 0.1)], on_token=True, pixy_offset=(0.09, 0))
+                        detections=[detection(0.5, 0.1)], on_token=True, pixy_points=[(0.09, 0.0)])
     arbiter.step(snapshot)
     assert type(arbiter.active) is StepOntoToken
-    snapshot.on_token, snapshot.pixy_offset = False, None
+    snapshot.on_token, snapshot.pixy_points = False, []
     snapshot.pose = (0.3, 0.0, 0.0)
     arbiter.step(snapshot)
     assert type(arbiter.active) is CaptureToken and len(registry) == 1

@@ -42,7 +42,7 @@ def test_search_stops_once_all_tokens_are_registered(tmp_path):
     mission = TokenMission(1, registry, skip_roundtrip=True)
     assert mission.phase == SEARCHING
     crossing = along_wall((0.0, 0.0, 0.0))
-    crossing.on_token, crossing.pixy_offset = True, (0.09, 0.0)
+    crossing.on_token, crossing.pixy_points = True, [(0.09, 0.0)]
     assert mission.step(crossing).behaviour == "StepOntoToken"
     step = mission.step(along_wall((0.2, 0.0, 0.0)))
     assert step.events == [TOKEN_REGISTERED, FINISHED]

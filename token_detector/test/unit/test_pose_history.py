@@ -1,0 +1,27 @@
+"""PoseHistory: poses by time, interpolated."""
+
+import math
+
+import pytest
+
+from token_detector.pose_history import PoseHistory
+
+
+def test_poses_between_stamps_are_interpolated():
+    history = PoseHistory()
+    assert history.at(1.0) is None
+    history.add(1.0, (0.0, 0.0, 3.0))
+    history.add(1.1, (0.1, 0.2, -3.0))       # turned across +-pi
+    x, y, yaw = history.at(1.05)
+    assert (x, y) == (pytest.approx(0.05), pytest.approx(0.1))
+    assert abs(abs(yaw) - math.pi) < 1e-9
+    assert history.at(0.5) == (0.0, 0.0, 3.0) and history.at(2.0) == (0.1, 0.2, -3.0)
+
+
+def test_only_the_span_is_kept_and_a_clock_jump_back_starts_afresh():
+    history = PoseHistory(span=1.0)
+    for k in range(30):
+        history.add(0.1 * k, (0.1 * k, 0.0, 0.0))
+    assert history.stamps[0] >= 2.9 - 1.0 - 1e-9
+    history.add(0.0, (5.0, 0.0, 0.0))
+    assert history.stamps == [0.0] and history.at(3.0) == (5.0, 0.0, 0.0)
