@@ -25,3 +25,15 @@ def test_only_the_span_is_kept_and_a_clock_jump_back_starts_afresh():
     assert history.stamps[0] >= 2.9 - 1.0 - 1e-9
     history.add(0.0, (5.0, 0.0, 0.0))
     assert history.stamps == [0.0] and history.at(3.0) == (5.0, 0.0, 0.0)
+
+
+def test_the_pose_stamped_nearest_from_either_source():
+    history = PoseHistory(span=1.0)
+    assert history.near(5.0) is None
+    history.add(4.0, "odometry at 4.0")
+    history.add(4.95, "feedback at 4.95")   # a fresh source
+    history.add(4.1, "odometry at 4.1")     # a late one, out of order
+    assert history.near(5.0) == (4.95, "feedback at 4.95")
+    assert history.near(4.06) == (4.1, "odometry at 4.1")
+    history.add(5.5, "feedback at 5.5")      # poses more than a span older than the newest go
+    assert history.near(3.0) == (4.95, "feedback at 4.95")

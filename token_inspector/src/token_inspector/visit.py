@@ -16,13 +16,12 @@ and only one of the right time: pose_tf has come up to a second late
 behind in a turn on the spot the Pixy's view point was put on the goal
 while the Pixy saw the neighbouring token the robot was leaving. The base
 check takes a pose at most ``max_pose_age`` old; a Pixy sighting is
-judged with the pose stamped nearest the sighting (``PoseHistory``), at
+judged with the pose stamped nearest the sighting (token_detector's
+``PoseHistory``), at
 most ``max_pose_age`` from it.
 """
 
-import collections
 import math
-import threading
 
 from token_detector.pixy_detector import PIXY_FORWARD
 
@@ -78,7 +77,7 @@ class VisitCheck(object):
         sighting: stamp of the latest Pixy message that saw a token (None:
             none yet); it counts while at most max_pose_age old, judged with
             the pose history stamped nearest it.
-        history: a PoseHistory.
+        history: a token_detector.pose_history.PoseHistory.
         latest: (pose, stamp) of each pose source's newest pose, for the base.
         """
         if sighting is not None and now - sighting <= self.max_pose_age:
@@ -92,26 +91,3 @@ class VisitCheck(object):
 
     def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         return self.reason(pose, token_xy, pixy_on_token, pose_age) is not None
-
-
-class PoseHistory(object):
-    """The robot's stamped poses of the last ``span`` seconds, from any source, thread-safe."""
-
-    def __init__(self, span=2.0):
-        self.span = float(span)
-        self._poses = collections.deque()
-        self._lock = threading.Lock()
-
-    def add(self, stamp, pose):
-        with self._lock:
-            self._poses.append((float(stamp), pose))
-            # The sources' stamps interleave out of order: filter rather than pop from the left.
-            oldest = max(when for when, _ in self._poses) - self.span
-            self._poses = collections.deque(item for item in self._poses if item[0] >= oldest)
-
-    def near(self, stamp):
-        """(stamp, pose) stamped nearest stamp, None while there is none."""
-        with self._lock:
-            if not self._poses:
-                return None
-            return min(self._poses, key=lambda item: abs(item[0] - stamp))

@@ -1,7 +1,8 @@
 """A token is visited only when the robot stands on it."""
 import math
 
-from token_inspector.visit import PoseHistory, VisitCheck, base_on_token, pixy_point
+from token_detector.pose_history import PoseHistory
+from token_inspector.visit import VisitCheck, base_on_token, pixy_point
 
 
 def test_pixy_point_is_ahead_of_the_base():
@@ -48,18 +49,6 @@ def test_a_stale_pose_is_never_a_visit():
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.5) is None
     assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=0.5) is None
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.1) == "pixy"
-
-
-def test_pose_history_finds_the_pose_of_a_stamp_from_either_source():
-    history = PoseHistory(span=1.0)
-    assert history.near(5.0) is None
-    history.add(4.0, "odometry at 4.0")
-    history.add(4.95, "feedback at 4.95")   # a fresh source
-    history.add(4.1, "odometry at 4.1")     # a late one, out of order
-    assert history.near(5.0) == (4.95, "feedback at 4.95")
-    assert history.near(4.06) == (4.1, "odometry at 4.1")
-    history.add(5.5, "feedback at 5.5")      # poses more than a span older than the newest go
-    assert history.near(3.0) == (4.95, "feedback at 4.95")
 
 
 def test_a_sighting_is_judged_with_the_pose_of_its_time():
