@@ -19,7 +19,9 @@
   <exec_depend>tf2_ros</exec_depend>
   <test_depend>actionlib_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
-  <test_depend>labyrinth_sim</test_depend>
+  <!-- The tests also drive labyrinth_sim's plain-Python robot and lidar. It is not declared
+       here: labyrinth_sim depends on token_detector, whose phase 1 search runs this package's
+       navigator, and catkin would see a cycle. -->
   <test_depend>map_files</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-rospkg</test_depend>
