@@ -123,8 +123,6 @@ class MoveBaseRunner(object):
         return self._state
 
 
-NO_OBSTACLES = np.zeros((0, 2))
-LIDAR_IN_BASE = (-0.032, 0.0, 0.0)   # base_scan's (x, y, yaw) in base_footprint (Burger URDF)
 ESCAPE_SPEED = 0.05   # m/s, straight ahead or back to get room when no wanted motion is safe
 
 
@@ -134,7 +132,7 @@ class Target(object):
     def __init__(self):
         self.xy = None
         self.aligned = False   # TurnTowardsGoal has done its turn since the last start
-        self.obstacles = NO_OBSTACLES   # the latest scan's points in base_footprint
+        self.obstacles = np.zeros((0, 2))   # the latest scan's points in base_footprint
 
     def distance(self, pose):
         return distance(pose, self.xy)
@@ -265,13 +263,13 @@ class WallFollowerRunner(object):
         """The behaviour that gave the last command (None before any)."""
         return self.arbiter.active
 
-    def step(self, percepts, obstacles=NO_OBSTACLES):
+    def step(self, percepts):
         """(linear, angular) for one control step.
 
-        obstacles: (N, 2) points of the scan in base_footprint
-        (grid_move_base.scan.scan_points), which every motion is checked against.
+        Every motion is checked against percepts.obstacles, the scan's points
+        in base_footprint.
         """
-        self.target.obstacles = obstacles
+        obstacles = self.target.obstacles = percepts.obstacles
         linear, angular = self.arbiter.step(percepts)
         linear = min(linear, self.params.free_speed(percepts.free_ahead))
         check = self.motion_check.motion_is_safe

@@ -6,7 +6,6 @@ import os
 import numpy as np
 import pytest
 
-from grid_move_base.scan import scan_points
 from labyrinth_sim import lidar as lidar_module
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
@@ -162,7 +161,9 @@ def test_turn_towards_goal_goes_the_long_way_when_the_short_one_swings_into_a_wa
                       0.125 * math.sin(math.radians(-130.0))]])
     runner = WallFollowerRunner()
     runner.start((2.0 * math.cos(bearing), 2.0 * math.sin(bearing)))
-    linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)), post)
+    beside_post = wall_on_left((0.0, 0.0, 0.0))
+    beside_post.obstacles = post
+    linear, angular = runner.step(beside_post)
     assert kinds(runner) is TurnTowardsGoal
     assert linear == 0.0 and angular < 0.0
     linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)))
@@ -173,9 +174,11 @@ def test_turn_towards_goal_gives_up_the_turn_between_two_walls():
     runner = WallFollowerRunner()
     runner.start((0.0, 2.0))
     walls = np.vstack([wall_along(-0.13), wall_along(0.13)])
-    runner.step(wall_on_left((0.0, 0.0, 0.0)), walls)
+    between = wall_on_left((0.0, 0.0, 0.0))
+    between.obstacles = walls
+    runner.step(between)
     assert runner.target.aligned            # no turn: the wall behaviours take over
-    linear, angular = runner.step(wall_on_left((0.0, 0.0, 0.0)), walls)
+    linear, angular = runner.step(between)
     assert kinds(runner) is not TurnTowardsGoal
 
 
@@ -206,11 +209,8 @@ def drive_wall_follower_runner(world, pose, goal, duration=60.0, control_period=
             ranges = lidar.scan(robot.pose)
             next_scan += 1.0 / lidar_module.SCAN_RATE
         percepts = percepts_from_scan(ranges, lidar_module.ANGLE_MIN, lidar_module.ANGLE_INCREMENT,
-                                      lidar_module.RANGE_MIN, pose=robot.pose)
-        obstacles = scan_points(ranges, lidar_module.ANGLE_MIN, lidar_module.ANGLE_INCREMENT,
-                                lidar_module.RANGE_MIN, lidar_module.RANGE_MAX,
-                                (lidar.mount[0], lidar.mount[1], 0.0))
-        robot.command(*runner.step(percepts, obstacles))
+                                      lidar_module.RANGE_MIN, lidar_module.RANGE_MAX, pose=robot.pose)
+        robot.command(*runner.step(percepts))
         robot.step(control_period)
     return robot.bumps, robot.pose
 
