@@ -9,7 +9,8 @@ and the mission report in OUT/WORLD/. The table has a row per world: phase 1
 tokens found/true, position error median/max, phase 1 sim time; phase 2
 localization sim time, tokens visited/found, driven/optimal tour ratio (the
 optimum over the saved map's geodesics from the true pose where the tour
-began); bumps of both phases, the mission's total sim time and wall time.
+began); bumps of both phases and the closest the footprint came to a wall
+(gap), the mission's total sim time and wall time.
 A phase that did not stop by itself before its timeout is marked with '!'.
 --nav then runs the navigation stand-ins' benchmarks (mapping error, localization
 success and convergence time, planning success and time, each with its node's
@@ -29,8 +30,8 @@ from token_mission.report import ReportError
 from token_mission.sim_run import MissionError, run_mission
 
 COLUMNS = ('world', 'p1 found', 'err med/max cm', 'p1 s', 'p2 loc s', 'visited', 'tour ratio', 'bumps',
-           'mission s', 'wall s')
-WIDTHS = (12, 9, 15, 7, 9, 8, 11, 6, 10, 7)
+           'gap cm', 'mission s', 'wall s')
+WIDTHS = (12, 9, 15, 7, 9, 8, 11, 6, 7, 10, 7)
 NAV_BENCHMARKS = (('scan_matching_slam', 'bench_mapping.py'), ('particle_localization', 'bench_localization.py'),
                   ('grid_move_base', 'bench_planner.py'))
 
@@ -43,6 +44,11 @@ def mark(phase):
     return '' if phase.get('stopped_by_itself') else '!'
 
 
+def closest(*phases):
+    gaps = [p['closest_to_walls'] for p in phases if p.get('closest_to_walls') is not None]
+    return '%.1f' % (100 * min(gaps)) if gaps else '-'
+
+
 def row(world, report, wall):
     p1, p2 = report['phase1'], report.get('phase2', {})
     errors = '-' if p1['error_median'] is None else '%.1f/%.1f' % (100 * p1['error_median'], 100 * p1['error_max'])
@@ -51,7 +57,7 @@ def row(world, report, wall):
     return (world, '%d/%d' % (p1['tokens_found'], p1['tokens_true']), errors, '%.0f%s' % (p1['sim_time'], mark(p1)),
             '-' if localizing is None else '%.1f' % localizing,
             '%d/%d' % (len(p2.get('tour', [])), p1['tokens_registered']) if p2 else '-',
-            '-' if ratio is None else '%.3f' % ratio, str(p1['bumps'] + p2.get('bumps', 0)),
+            '-' if ratio is None else '%.3f' % ratio, str(p1['bumps'] + p2.get('bumps', 0)), closest(p1, p2),
             '%.0f%s' % (p1['sim_time'] + p2.get('sim_time', 0.0), mark(p2) if p2 else '!'), '%.0f' % wall)
 
 

@@ -17,7 +17,10 @@ registry's own tolerance, which it should never let through).
 import math
 from collections import namedtuple
 
+import numpy as np
+
 from current_pos.planar import compose, inverse
+from labyrinth_sim.world import BURGER_CENTRE_OFFSET, BURGER_RADIUS
 from token_detector.token_registry import DUPLICATE_DISTANCE
 
 # A found token farther than this from every true token marks nothing real:
@@ -155,16 +158,29 @@ def count_bumps(stamps, gap=BUMP_GAP):
     return sum(1 for before, t in zip([None] + list(stamps), stamps) if before is None or t - before > gap)
 
 
+def closest_to_walls(world, trajectory):
+    """The smallest gap (m) between the Burger's footprint and a wall along [t, x, y, yaw] poses.
+
+    Bumps only count contacts; the gap shows how near the runs without one came.
+    """
+    if not len(trajectory):
+        return None
+    _, x, y, yaw = np.asarray(trajectory, dtype=float).T
+    centres_x, centres_y = x + BURGER_CENTRE_OFFSET * np.cos(yaw), y + BURGER_CENTRE_OFFSET * np.sin(yaw)
+    return float(world.distance_to_walls(centres_x, centres_y).min()) - BURGER_RADIUS
+
+
 def stopped_by_itself(events):
     """Whether the last phase event says the run ended on its own."""
     return bool(events) and events[-1][1] in FINAL_PHASES
 
 
-def run_metrics(run, start=None, found=None):
+def run_metrics(run, start=None, found=None, world=None):
     """Every figure of one recorded run (a recording.Run) as a JSON-ready dict.
 
     start: the map frame's origin in the world (phase 1's start pose); with
     found (Points in the map frame, registration order) the tokens are scored.
+    world: the World the run drove in, for the closest approach to its walls.
     Times are sim seconds since the simulator started; a run that did not
     stop by itself counts until its last update.
     """
@@ -178,6 +194,8 @@ def run_metrics(run, start=None, found=None):
     if found is not None:
         true = to_map_frame(start, [Point(t["name"], t["x"], t["y"]) for t in run.true_tokens])
         metrics.update(score_tokens(found, true).as_dict())
+    if world is not None:
+        metrics["closest_to_walls"] = closest_to_walls(world, run.trajectory)
     if run.tour:
         metrics["tour"] = [visit["name"] for visit in run.tour]
     return metrics

@@ -35,15 +35,18 @@ class ReportError(Exception):
     """An input is missing or malformed; the message names the file and the problem."""
 
 
+def load_named_world(name, worlds_dir):
+    try:
+        return resolve_world(name, worlds_dir)
+    except WorldError as error:
+        raise ReportError('world %s: %s' % (name, error))
+
+
 def map_origin(phase1, world_name, worlds_dir):
     """(start pose in the world, where it came from) for the map frame."""
     name = world_name or phase1.world
     if name:
-        try:
-            world = resolve_world(name, worlds_dir)
-        except WorldError as error:
-            raise ReportError('world %s: %s' % (name, error))
-        return world.start, 'world %s' % name
+        return load_named_world(name, worlds_dir).start, 'world %s' % name
     if phase1.start is None:
         raise ReportError('the recording has no true pose of phase 1 and no world name: give --world NAME')
     return phase1.start, 'first recorded true pose'
@@ -72,7 +75,9 @@ def summary_lines(report):
             lines.append('  tour %.1f m, %.2f x the optimum' % (m['tour_driven'], m['tour_ratio']))
         times = ', '.join('%s %.0f' % item for item in m['phase_times'].items())  # in the order entered
         lines.append('  sim %.0f s (%s)' % (m['sim_time'], times or 'no phases'))
-        lines.append('  driven %.1f m, bumps %d' % (m['distance'], m['bumps']))
+        closest = m.get('closest_to_walls')
+        lines.append('  driven %.1f m, bumps %d%s' % (m['distance'], m['bumps'], '' if closest is None else
+                                                       ', closest to a wall %s' % centimetres(closest)))
         lines.append('  stopped by itself: %s' % ('yes' if m['stopped_by_itself'] else
                                                   'NO (last phase %s)' % (m['last_phase'] or 'none')))
     return lines
@@ -135,7 +140,9 @@ def make_report(folder, worlds_dir, world_name=None):
         if run is None:
             continue
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
-        report[phase] = run_metrics(run, start, found if phase == 'phase1' else None)
+        name = (world_name if phase == 'phase1' else None) or run.world
+        world = load_named_world(name, worlds_dir) if name else None
+        report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, world)
         if phase == 'phase2':
             report[phase].update(tour_figures(run, in_map, folder))
         layers.trajectories.append(('phase %s true path' % phase[-1], pieces))

@@ -2,8 +2,9 @@ import math
 
 import pytest
 
-from token_mission.evaluation import (Point, count_bumps, path_length, phase_durations, run_metrics, score_tokens,
-                                      split_at_jumps, stopped_by_itself, to_map_frame)
+from labyrinth_sim.world import World
+from token_mission.evaluation import (Point, closest_to_walls, count_bumps, path_length, phase_durations, run_metrics,
+                                      score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
 from token_mission.recording import Run
 
 TRUE = [Point(0, 1.0, 0.0), Point(1, 2.0, 0.0), Point(2, 2.0, 1.0)]
@@ -89,6 +90,16 @@ def test_run_metrics_of_a_recorded_phase_1():
     assert metrics["bumps"] == 1
     assert metrics["tokens_found"] == 1 and metrics["tokens_true"] == 1
     assert metrics["error_max"] == pytest.approx(0.02)
+
+
+def test_the_closest_approach_is_the_footprint_gap_to_the_nearest_wall():
+    # A wall face at x = 1.0; the footprint circle (r 0.105) sits 3.2 cm behind base_footprint.
+    world = World.from_boxes("wall", [(1.05, 0.0, 0.1, 2.0, 0.0)], start=(0.0, 0.0, 0.0))
+    facing_it = [[0.0, 0.5, 0.0, 0.0], [1.0, 0.8, 0.0, 0.0]]
+    assert closest_to_walls(world, facing_it) == pytest.approx(1.0 - (0.8 - 0.032) - 0.105)
+    backing_onto_it = [[0.0, 0.8, 0.0, math.pi]]
+    assert closest_to_walls(world, backing_onto_it) == pytest.approx(1.0 - (0.8 + 0.032) - 0.105)
+    assert closest_to_walls(world, []) is None
 
 
 def test_a_run_that_did_not_finish_counts_until_its_last_update():
