@@ -16,6 +16,7 @@ acc_lim_x: 2.5                # m/s^2
 acc_lim_theta: 3.2            # rad/s^2
 robot_radius: 0.105           # m, footprint circle...
 footprint_offset: -0.032      # m ...centred this far ahead of base_footprint (behind: negative)
+safety_margin: 0.03           # m the controller keeps between the footprint and scan points
 global_costmap:
   inflation_radius: 0.5
   cost_scaling_factor: 80.0

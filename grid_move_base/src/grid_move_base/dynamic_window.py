@@ -66,7 +66,10 @@ DEFAULTS = {
     "yaw_goal_tolerance": 0.17,  # rad, ~10 deg
     "robot_radius": 0.105,      # m, footprint circle
     "footprint_offset": -0.032,  # m, circle centre on the base x axis
-    "safety_margin": 0.015,     # m kept between footprint and scan points
+    # m kept between footprint and scan points. Below 1.5 cm the LDS-01 (range_min 0.12 m from the
+    # footprint's centre) no longer sees the wall beside it, and its ranges are good to +-1.5 cm: with
+    # 1.5 cm the robots came within 2 mm of walls in phase 2 and once touched one. 3 cm costs no time.
+    "safety_margin": 0.03,
     "path_margin": 0.04,        # m beyond the safety margin the local path keeps from scan points
     "local_inflation_radius": 1.0,      # local_costmap/inflation_radius
     "local_cost_scaling_factor": 40.0,  # local_costmap/cost_scaling_factor

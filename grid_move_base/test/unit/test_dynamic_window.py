@@ -82,7 +82,7 @@ def test_local_path_bends_away_from_an_unmapped_obstacle():
     local = controller.local_path((0.0, 0.0, 0.0), post)
     x, y = local.at(0.5)
     footprint_centre = (float(x) - 0.032, float(y))
-    assert math.hypot(footprint_centre[0] - 0.5, footprint_centre[1] + 0.05) > 0.105 + 0.015
+    assert math.hypot(footprint_centre[0] - 0.5, footprint_centre[1] + 0.05) > 0.105 + controller.p["safety_margin"]
     assert float(y) > 0.0
 
 
