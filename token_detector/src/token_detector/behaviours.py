@@ -333,8 +333,11 @@ BLIND_RANGE = 0.13
 def blind_zone_walls(costmap, lidar, reference, blind_range=BLIND_RANGE):
     """The costmap's obstacle cells within blind_range of the LiDAR's map (x, y).
 
-    As points in the base frame at the map pose reference, the frame the
-    scan's points are in (its pose when taken).
+    Each cell is its point nearest the LiDAR: the wall's face lies somewhere
+    in the cell, and the cell's centre may be half its diagonal (3.5 cm)
+    beyond the face, more than the controller's margin. As points in the
+    base frame at the map pose reference, the frame the scan's points are
+    in (its pose when taken).
     """
     row, col = costmap.world_to_cell(lidar[0], lidar[1])
     reach = int(math.ceil(blind_range / costmap.resolution)) + 1
@@ -343,6 +346,8 @@ def blind_zone_walls(costmap, lidar, reference, blind_range=BLIND_RANGE):
     rr, cc = np.meshgrid(rows, cols, indexing="ij")
     walls = costmap.costs[rr, cc] == LETHAL
     xs, ys = costmap.cell_to_world(rr[walls], cc[walls])
+    half = 0.5 * costmap.resolution
+    xs, ys = np.clip(lidar[0], xs - half, xs + half), np.clip(lidar[1], ys - half, ys + half)
     near = np.hypot(xs - lidar[0], ys - lidar[1]) <= blind_range
     dx, dy = xs[near] - reference[0], ys[near] - reference[1]
     c, s = math.cos(reference[2]), math.sin(reference[2])
@@ -371,6 +376,13 @@ class RevisitSighting(object):
     speed (the Burger's 0.22 m/s, as move_base drives in phase 2);
     control_period is the navigator's time step when it (re)starts.
 
+    A plan stalls the control loop: the step that planned stops the robot,
+    its percepts being that much older, and the gap after it is no break.
+    Before, at 4x on a loaded machine, each plan's gap (2-3 s of sim time)
+    sent the goal afresh, which planned again: the robot drove in 0.5 s
+    jerks, each on a command the OpenCR kept for its 0.5 s timeout, and came
+    within 1 cm of a wall end.
+
     The navigator runs in the control loop, which at the simulator's 6x
     must take under 17 ms a step, while the camera and the Pixy share the
     node: move_base's 12 x 15 rollouts took 10 ms a step in the median and
@@ -394,6 +406,7 @@ class RevisitSighting(object):
         self.target = None
         self._map = None
         self._last_time = None
+        self._planned = False
 
     def applicable(self, percepts):
         if percepts.pose is None or percepts.map is None:
@@ -431,11 +444,12 @@ class RevisitSighting(object):
 
     def act(self, percepts):
         now = percepts.time
-        if self._last_time is None or now - self._last_time > self.resume_after:
+        plan = self.navigator.plan
+        if self._last_time is None or (now - self._last_time > self.resume_after and not self._planned):
             self._send_goal(percepts)
             dt = self.control_period
         else:
-            dt = now - self._last_time
+            dt = self.control_period if self._planned else now - self._last_time
         self._last_time = now
         command = (0.0, 0.0)
         if self.navigator.state == ACTIVE:
@@ -448,7 +462,8 @@ class RevisitSighting(object):
             self.target.attempts += 1
             self.target = None
             return 0.0, 0.0
-        return command
+        self._planned = self.navigator.plan is not plan
+        return (0.0, 0.0) if self._planned else command
 
     def _send_goal(self, percepts):
         self._use_map(percepts.map)

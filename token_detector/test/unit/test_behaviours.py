@@ -326,6 +326,23 @@ def test_revisit_sighting_drives_along_the_corridor_to_it():
     assert sightings.sightings[0].attempts == 0
 
 
+def test_a_step_that_planned_stops_and_its_stall_is_no_break():
+    # A plan takes 0.1-0.3 s: seconds of sim time at 4x on a loaded machine.
+    sightings = Sightings()
+    seen(sightings, 2.0, 0.0)
+    revisit = RevisitSighting(sightings, resume_after=0.5)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(), time=10.0)
+    assert revisit.applicable(snapshot)
+    assert revisit.act(snapshot) == (0.0, 0.0)      # its percepts are as old as the plan took
+    plan = revisit.navigator.plan
+    snapshot.time = 12.5
+    linear, _ = revisit.act(snapshot)
+    assert revisit.navigator.plan is plan and linear > 0.0
+    # A break after a step that did not plan (another behaviour drove) sends the goal afresh.
+    snapshot.time = 14.0
+    assert revisit.act(snapshot) == (0.0, 0.0) and revisit.navigator.plan is not plan
+
+
 def test_revisit_sighting_picks_the_nearest_along_the_corridors():
     # Two corridors, below and above a wall along y = 0 that ends at x = 2.45.
     u_map = corridor_map(width=1.4)
@@ -378,10 +395,13 @@ def scan_of(slam_map, pose, range_min=0.12):
 def test_walls_the_lidar_cannot_see_come_from_the_map():
     slam_map = corridor_map()
     costmap = costmap_from_occupancy(slam_map.data, 0.05, slam_map.origin)
-    # LiDAR 11 cm below the centres of the top wall's cells (y = 0.325).
+    # LiDAR 8.5 cm below the top wall's cells (y = 0.3 to 0.35): each is its lower edge.
     near = blind_zone_walls(costmap, (1.0, 0.215), (1.032, 0.215, 0.0))
     assert len(near) and np.all(np.hypot(near[:, 0] + 0.032, near[:, 1]) <= BLIND_RANGE + 1e-9)
-    assert np.allclose(near[:, 1], 0.11)
+    assert np.allclose(near[:, 1], 0.085)
+    assert np.abs(near[:, 0] + 0.032).min() < 1e-9     # straight above it
+    # 11 cm below them: the cells' centres would be out of range, their edges are not.
+    assert len(blind_zone_walls(costmap, (1.0, 0.19), (1.032, 0.19, 0.0)))
     assert len(blind_zone_walls(costmap, (1.0, 0.0), (1.032, 0.0, 0.0))) == 0
 
 
@@ -397,7 +417,7 @@ def test_revisit_sighting_shows_the_navigator_the_walls_the_lidar_cannot_see():
     update = revisit.navigator.update
     revisit.navigator.update = lambda pose, obstacles, *others: (
         seen_by_navigator.append(obstacles), update(pose, obstacles, *others))[1]
-    # LiDAR 11.5 cm from the centres of the top wall's cells (y = 0.325).
+    # LiDAR 9 cm from the face of the top wall (its cells span y = 0.3 to 0.35).
     pose = (0.8, 0.21, 0.0)
     scan = scan_of(slam_map, pose)
     snapshot = Percepts(pose=pose, map=slam_map, obstacles=scan)
@@ -405,5 +425,5 @@ def test_revisit_sighting_shows_the_navigator_the_walls_the_lidar_cannot_see():
     revisit.act(snapshot)
     (obstacles,) = seen_by_navigator
     extra = obstacles[len(scan):]
-    assert len(extra) and np.allclose(extra[:, 1], 0.115)
+    assert len(extra) and np.allclose(extra[:, 1], 0.09)
     assert np.all(np.hypot(extra[:, 0] + 0.032, extra[:, 1]) <= BLIND_RANGE + 1e-9)
