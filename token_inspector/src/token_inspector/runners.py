@@ -124,6 +124,7 @@ class MoveBaseRunner(object):
 
 
 ESCAPE_SPEED = 0.05   # m/s, straight ahead or back to get room when no wanted motion is safe
+RECOVERY_MARGIN = 0.015  # m kept from scan points by the recovery's turns and escapes
 
 
 class Target(object):
@@ -243,7 +244,9 @@ class WallFollowerRunner(object):
         self.target = Target()
         params = wall_params or phase2_wall_params()
         self.params = params
-        self.motion_check = DynamicWindowController()
+        # It takes over beside walls (1-3 cm after a move_base abort): move_base's 3 cm margin would
+        # forbid every turn there, and a turn on the spot moves the footprint by centimetres only.
+        self.motion_check = DynamicWindowController(safety_margin=RECOVERY_MARGIN)
         self.escape = 0.0   # the straight way out being driven (+1 ahead, -1 back, 0 none)
         self.arbiter = Arbiter([
             TurnTowardsGoal(self.target, align_tolerance, turn_check=self.motion_check),
