@@ -42,11 +42,10 @@ def load_named_world(name, worlds_dir):
         raise ReportError('world %s: %s' % (name, error))
 
 
-def map_origin(phase1, world_name, worlds_dir):
-    """(start pose in the world, where it came from) for the map frame."""
-    name = world_name or phase1.world
-    if name:
-        return load_named_world(name, worlds_dir).start, 'world %s' % name
+def map_origin(phase1, name, world):
+    """(start pose in the world, where it came from) for the map frame; world: phase 1's, named name."""
+    if world is not None:
+        return world.start, 'world %s' % name
     if phase1.start is None:
         raise ReportError('the recording has no true pose of phase 1 and no world name: give --world NAME')
     return phase1.start, 'first recorded true pose'
@@ -126,7 +125,10 @@ def load_inputs(folder):
 def make_report(folder, worlds_dir, world_name=None):
     """Write report.json, summary.txt and report.png into folder; return the report dict."""
     grid, found, runs = load_inputs(folder)
-    start, start_source = map_origin(runs['phase1'], world_name, worlds_dir)
+    names = dict((phase, run.world) for phase, run in runs.items())
+    names['phase1'] = world_name or names['phase1']
+    worlds = dict((name, load_named_world(name, worlds_dir)) for name in set(names.values()) if name)
+    start, start_source = map_origin(runs['phase1'], names['phase1'], worlds.get(names['phase1']))
     world_to_map = inverse(start)
 
     def in_map(run, x, y):
@@ -140,9 +142,7 @@ def make_report(folder, worlds_dir, world_name=None):
         if run is None:
             continue
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
-        name = (world_name if phase == 'phase1' else None) or run.world
-        world = load_named_world(name, worlds_dir) if name else None
-        report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, world)
+        report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[phase]))
         if phase == 'phase2':
             report[phase].update(tour_figures(run, in_map, folder))
         layers.trajectories.append(('phase %s true path' % phase[-1], pieces))
