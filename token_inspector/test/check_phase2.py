@@ -5,8 +5,9 @@ Teleports the robot, then starts scheduler_server (on a temporary copy of
 the token file) and the inspector. Kills the scheduler after the second
 visited token and starts it again. Checks: the localized estimate within
 5 cm of the truth, every token reported visited exactly once with the true
-robot standing on it, Finished logged, no bump. ``~seed`` picks the start
-pose (-1: a new one every run; the seed is printed to repeat a failure).
+robot standing on it, Finished logged, no bump, no error logged by the
+inspector. ``~seed`` picks the start pose (-1: a new one every run; the
+seed is printed to repeat a failure).
 """
 import os
 import random
@@ -80,6 +81,9 @@ class Phase2(unittest.TestCase):
                          lambda m: record.add_truth(m.header.stamp.to_sec(), planar(m.pose)))
         rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and record.add_log(
             m.header.stamp.to_sec(), m.msg), queue_size=100)
+        errors = []
+        rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and m.level >= Log.ERROR
+                         and errors.append(m.msg), queue_size=100)
 
         def bumped(_msg):
             record.bumps += 1
@@ -125,6 +129,7 @@ class Phase2(unittest.TestCase):
                          % (self.seed, record.describe_visits(positions)))
         self.assertTrue(all(t.found for t in read_tokens(self.token_copy)))
         self.assertEqual(record.bumps, 0, "wall bumps (seed %d)" % self.seed)
+        self.assertEqual(errors, [], "the inspector logged errors (seed %d)" % self.seed)
 
 
 if __name__ == "__main__":
