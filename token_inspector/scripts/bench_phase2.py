@@ -11,7 +11,9 @@ worlds are rasterised at 5 cm into a map (map = sim_world, as if phase 1
 had mapped them perfectly), or, with --phase1 OUT, phase 1's own map and
 tokens from OUT/WORLD/ (bench_mission.py's outputs); map_server maps (the
 lab maps) are their own world. Prints per world and strategy: localization successes (true error
-< 5 cm) and time, tour time, driven / optimal tour length (the optimum over
+< 5 cm; and against the map, i.e. against where the map's walls put the true pose, which on
+phase 1's maps differs from the truth by the map's own error, see sim_runs.MapDisplacement)
+and time, tour time, driven / optimal tour length (the optimum over
 geodesics from the true pose where the tour began), token visits, Finished,
 bumps; and the median ratio.
 """
@@ -29,7 +31,7 @@ import numpy as np
 
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from labyrinth_sim.world_map import world_occupancy_map
-from map_files.map_io import save_map
+from map_files.map_io import load_map, save_map
 from token_detector.token_registry import Token, write_tokens
 from token_inspector import sim_runs
 
@@ -129,8 +131,10 @@ def monitor(args):
                "tokens": sorted(distances.positions)}
     if record.localized is not None:
         error, _ = record.localization_error()
+        map_error, _ = record.localization_error(
+            sim_runs.MapDisplacement(world, load_map(args.map), tuple(args.map_in_world)))
         figures.update(localization_time=record.localized[0] - record.started,
-                       localization_error=error)
+                       localization_error=error, map_error=map_error)
         if record.finished is not None:
             begin = record.true_pose_at(record.localized[0])
             optimum = sim_runs.optimal_tour(distances, begin[:2])
@@ -143,6 +147,7 @@ def monitor(args):
 
 def summary(results):
     ok = [r for r in results if r.get("localization_error", math.inf) < LOCALIZED_WITHIN]
+    ok_on_map = [r for r in results if r.get("map_error", math.inf) < LOCALIZED_WITHIN]
     done = [r for r in results if r["finished"] and sorted(r["visited"]) == r["tokens"]
             and not r.get("unstood")]
     ratios = [r["ratio"] for r in results if "ratio" in r]
@@ -150,10 +155,10 @@ def summary(results):
     def mean(key):
         values = [r[key] for r in results if key in r]
         return np.mean(values) if values else math.nan
-    return ("localized %d/%d (%.1f s), all visited + Finished %d/%d, tour %.1f s, "
-            "driven/optimal median %.3f (max %.3f), bumps %d"
-            % (len(ok), len(results), mean("localization_time"), len(done), len(results),
-               mean("tour_time"), np.median(ratios) if ratios else math.nan,
+    return ("localized %d/%d (%.1f s; %d against the map), all visited + Finished %d/%d, "
+            "tour %.1f s, driven/optimal median %.3f (max %.3f), bumps %d"
+            % (len(ok), len(results), mean("localization_time"), len(ok_on_map), len(done),
+               len(results), mean("tour_time"), np.median(ratios) if ratios else math.nan,
                max(ratios) if ratios else math.nan, sum(r["bumps"] for r in results)))
 
 

@@ -4,6 +4,8 @@ The mission never sees the truth; this module does, after the fact:
 
 - ``random_start``: a kidnapped start pose in a simulator world, clear of
   the walls and with every token reachable on the map;
+- ``MapDisplacement``: how far a map phase 1 built has moved its walls
+  near a pose, which no localizer on that map can make up for;
 - ``RunRecord``: the true poses (/sim/true_pose), the inspector's log lines
   and the bumps of one run, turned into figures: localization error and
   time, tour time, driven length, whether the robot stood on each token it
@@ -22,8 +24,11 @@ import numpy as np
 
 from current_pos.planar import compose, inverse, normalize_angle
 from map_files.map_io import load_map
+from labyrinth_sim.lidar import RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.world import Token
+from particle_localization.likelihood_field import LikelihoodField
+from particle_localization.particle_filter import DEFAULTS as AMCL, classify_cells
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_inspector import tour
 from token_inspector.geodesic import GeodesicMap, TokenDistances
@@ -41,6 +46,12 @@ TRUTH_PERIOD = 1.0 / 30.0
 START_CLEARANCE = 0.05   # m between the robot's footprint and any wall at the start
 FOOTPRINT_RADIUS = 0.105
 FOOTPRINT_OFFSET = -0.032   # footprint centre ahead of base_footprint
+
+# MapDisplacement's search about the rigid pose: a SLAM map is off by a few cm, not more.
+DISPLACEMENT_REACH = 0.08        # m
+DISPLACEMENT_STEP = 0.005        # m
+DISPLACEMENT_YAW_REACH = 0.04    # rad
+DISPLACEMENT_YAW_STEP = 0.01     # rad
 
 LOCALIZED = re.compile(r"inspector: localized at \((\S+), (\S+), (\S+)\) at t=(\S+) s")
 ON_TOKEN = re.compile(r"inspector: on token (\d+)")
@@ -78,6 +89,43 @@ def random_start(world, reachable, rng, tries=10000):
                 and reachable(x, y):
             return x, y, yaw
     raise ValueError("no free, reachable start pose found in %d tries" % tries)
+
+
+class MapDisplacement(object):
+    """Where a map's walls put a robot that truly stands at a pose.
+
+    A map phase 1 built is not the world moved rigidly by map_in_world: its
+    walls carry SLAM's pose error of when they were mapped, snapped to the
+    map's cells. A localizer can only be as right as the map, so its true
+    error there includes this displacement. ``at(pose)`` scores a noiseless
+    scan of the world from the true pose (map frame) on the localizer's own
+    likelihood field of the map (amcl's sigma_hit and independent beams from
+    particle_localization) over sensor poses within DISPLACEMENT_REACH of
+    the rigid one, and returns the posterior mean offset (dx, dy, dyaw) in
+    the map frame: within a cm on a map rasterised from the world.
+    """
+
+    def __init__(self, world, grid, map_in_world):
+        occupied, _ = classify_cells(grid.data)
+        self.field = LikelihoodField(occupied, grid.resolution, grid.origin, AMCL["laser_z_hit"],
+                                     AMCL["laser_z_rand"], AMCL["laser_sigma_hit"],
+                                     AMCL["laser_likelihood_max_dist"], RANGE_MAX)
+        self.lidar = Lidar(world, noise=False)
+        self.map_in_world = map_in_world
+        self.world_to_map = inverse(map_in_world)
+        steps = np.arange(-DISPLACEMENT_REACH, DISPLACEMENT_REACH + 1e-9, DISPLACEMENT_STEP)
+        yaws = np.arange(-DISPLACEMENT_YAW_REACH, DISPLACEMENT_YAW_REACH + 1e-9, DISPLACEMENT_YAW_STEP)
+        self.offsets = np.array([(dx, dy, dyaw) for dx in steps for dy in steps for dyaw in yaws])
+
+    def at(self, map_pose):
+        sensor = self.lidar.sensor_pose(compose(self.map_in_world, map_pose))
+        ranges = self.lidar.true_ranges(*sensor)
+        usable = np.isfinite(ranges) & (ranges >= RANGE_MIN) & (ranges <= RANGE_MAX)
+        log_beams = self.field.log_likelihoods(self.offsets + compose(self.world_to_map, sensor),
+                                               ranges[usable], self.lidar.beam_angles[usable])
+        log_scan = log_beams.mean(axis=1) * AMCL["laser_independent_beams"]
+        weights = np.exp(log_scan - log_scan.max())
+        return tuple(np.dot(weights, self.offsets) / weights.sum())
 
 
 def true_tokens_in_map(world, map_in_world, found):
@@ -158,10 +206,16 @@ class RunRecord(object):
         stamps = np.array([s for s, _ in self.truth])
         return self.truth[int(np.argmin(np.abs(stamps - stamp)))][1]
 
-    def localization_error(self):
-        """(position error m, yaw error rad) of the estimate that passed the gate."""
+    def localization_error(self, displacement=None):
+        """(position error m, yaw error rad) of the estimate that passed the gate.
+
+        displacement: a MapDisplacement, to judge the estimate against where
+        the map puts the true pose rather than against the true pose.
+        """
         stamp, estimate = self.localized
         truth = self.true_pose_at(stamp)
+        if displacement is not None:
+            truth = tuple(np.add(truth, displacement.at(truth)))
         return (math.hypot(estimate[0] - truth[0], estimate[1] - truth[1]),
                 abs(normalize_angle(estimate[2] - truth[2])))
 

@@ -1,10 +1,18 @@
-"""sim_runs.RunRecord: a phase 2 run judged from the truth and the inspector's log."""
+"""sim_runs: a phase 2 run judged from the truth, the inspector's log and the map."""
 import math
+import os
 
+import numpy as np
 import pytest
 
+from current_pos.planar import compose, inverse
 from labyrinth_sim.world import Token
-from token_inspector.sim_runs import RunRecord, true_tokens_in_map
+from labyrinth_sim.world_loaders import load_world
+from labyrinth_sim.world_map import world_occupancy_map
+from token_inspector.sim_runs import MapDisplacement, RunRecord, true_tokens_in_map
+
+SMALL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "labyrinth_sim",
+                     "worlds", "small.yaml")
 
 
 def driving_record():
@@ -63,3 +71,28 @@ def test_a_sighting_between_two_truth_samples_counts_by_the_sample_after_the_rep
     assert record.unstood_tokens({16: token}) == []
     record.add_log(26.0, "inspector: on token 16 (pixy)")   # nothing near that report
     assert record.unstood_tokens({16: token}) == [16]
+
+
+def test_map_displacement_is_nil_on_a_true_map_and_finds_a_map_built_off_its_frame():
+    world = load_world(SMALL)
+    frame = world.start    # phase 1's map frame
+    truth = compose(inverse(frame), world.start)   # the start pose, in the map frame
+    exact = MapDisplacement(world, world_occupancy_map(world, 0.05, frame), frame)
+    assert np.hypot(*exact.at(truth)[:2]) < 0.01
+    # A map whose walls SLAM put 3 cm off: built in a frame 3 cm from the one it claims.
+    built = compose(frame, (0.02, -0.0224, 0.0))
+    off = MapDisplacement(world, world_occupancy_map(world, 0.05, built), frame)
+    dx, dy, _ = off.at(truth)
+    expected = np.subtract(compose(inverse(built), compose(frame, truth))[:2], truth[:2])
+    assert np.hypot(dx - expected[0], dy - expected[1]) < 0.01
+    assert np.hypot(dx, dy) > 0.02
+
+
+def test_an_estimate_is_judged_against_the_map_when_given_its_displacement():
+    class Displacement(object):
+        def at(self, pose):
+            return (0.03, 0.0, 0.0)
+    record = driving_record()
+    record.add_log(5.0, "inspector: localized at (0.830, 0.000, 0.000) at t=4.000 s after 4.0 s")
+    assert record.localization_error()[0] == pytest.approx(0.03)
+    assert record.localization_error(Displacement())[0] == pytest.approx(0.0)
