@@ -36,12 +36,12 @@ from token_inspector.schedule import load_tokens
 from token_inspector.visit import pixy_point
 
 PIXY = PixyModel()
-# The Pixy detector keeps "on token" through a few empty driver messages, so
-# a report may come this long (s) after the last true sighting.
-SIGHTING_GRACE = 0.3
+# The Pixy detector keeps "on token" through empty_limit (5) empty 50 Hz messages, so the
+# sighting a visit names may be this long (s) after the Pixy last saw the token.
+HELD_SIGHTING = 0.1
 # The truth comes at 30 Hz, the Pixy at 50 Hz: a sighting between two truth samples shows only
-# in the sample after it, which may come after the report (7token_round run 8, seed 100: a view
-# 8.8 cm from the centre saw the edge at 24.84 s, reported at 24.86 s, truth at 24.83 and 24.87 s).
+# in the sample after it (7token_round run 8, seed 100: a view 8.8 cm from the centre saw the
+# edge at 24.84 s, truth at 24.83 and 24.87 s).
 TRUTH_PERIOD = 1.0 / 30.0
 START_CLEARANCE = 0.05   # m between the robot's footprint and any wall at the start
 FOOTPRINT_RADIUS = 0.105
@@ -54,7 +54,7 @@ DISPLACEMENT_YAW_REACH = 0.04    # rad
 DISPLACEMENT_YAW_STEP = 0.01     # rad
 
 LOCALIZED = re.compile(r"inspector: localized at \((\S+), (\S+), (\S+)\) at t=(\S+) s")
-ON_TOKEN = re.compile(r"inspector: on token (\d+)")
+ON_TOKEN = re.compile(r"inspector: on token (\d+) \(\w+ at t=(\S+) s\)")
 VISITED = re.compile(r"inspector: token (\d+) visited")
 
 
@@ -175,7 +175,7 @@ class RunRecord(object):
         self.truth = []        # (stamp, (x, y, yaw) in the map frame)
         self.localized = None  # (stamp, estimate (x, y, yaw))
         self.started = None    # stamp of the first truth sample
-        self.on_token = []     # (stamp, name)
+        self.on_token = []     # (stamp of the evidence, name)
         self.visited = []      # (stamp, name)
         self.finished = None
         self.bumps = 0
@@ -194,7 +194,8 @@ class RunRecord(object):
             self.localized = (values[3], tuple(values[:3]))
         match = ON_TOKEN.search(text)
         if match:
-            self.on_token.append((stamp, int(match.group(1))))
+            # Judged at the evidence's stamp: the line may be logged well after it.
+            self.on_token.append((float(match.group(2)), int(match.group(1))))
         match = VISITED.search(text)
         if match:
             self.visited.append((stamp, int(match.group(1))))
@@ -233,7 +234,7 @@ class RunRecord(object):
         """
         return [name for stamp, name in self.on_token
                 if not any(on_token_by_truth(pose, tokens[name]) for when, pose in self.truth
-                           if stamp - SIGHTING_GRACE <= when <= stamp + TRUTH_PERIOD)]
+                           if stamp - HELD_SIGHTING <= when <= stamp + TRUTH_PERIOD)]
 
     def describe_visits(self, tokens):
         """Per reported token: its name and the true base and Pixy view distances (m) to it."""

@@ -72,7 +72,10 @@ class VisitCheck(object):
         return None
 
     def judge(self, token_xy, now, sighting, history, latest):
-        """'pixy' or 'base' when the robot stands on the token at time now (s), else None.
+        """(how, stamp) when the robot stands on the token at time now (s), else None.
+
+        how is 'pixy' or 'base'; stamp (s) is the time of the evidence: the
+        sighting's, or the pose's that puts the base on the token.
 
         sighting: stamp of the latest Pixy message that saw a token (None:
             none yet); it counts while at most max_pose_age old, judged with
@@ -83,10 +86,10 @@ class VisitCheck(object):
         if sighting is not None and now - sighting <= self.max_pose_age:
             found = history.near(sighting)
             if found is not None and self.reason(found[1], token_xy, True, abs(found[0] - sighting)):
-                return "pixy"
+                return "pixy", sighting
         for pose, stamp in latest:
             if pose is not None and self.reason(pose, token_xy, False, now - stamp):
-                return "base"
+                return "base", stamp
         return None
 
     def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):

@@ -9,6 +9,7 @@ from current_pos.planar import compose, inverse
 from labyrinth_sim.world import Token
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
+from token_inspector import sim_runs
 from token_inspector.sim_runs import MapDisplacement, RunRecord, true_tokens_in_map
 
 SMALL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "labyrinth_sim",
@@ -38,12 +39,12 @@ def test_only_the_first_localization_counts_and_visits_and_finished_are_read():
     record = driving_record()
     record.add_log(2.0, "inspector: localized at (0.400, 0.000, 0.100) at t=2.000 s after 2.0 s")
     record.add_log(3.0, "inspector: localized at (9.000, 9.000, 0.000) at t=3.000 s after 3.0 s")
-    record.add_log(6.0, "inspector: on token 4")
+    record.add_log(6.0, "inspector: on token 4 (base at t=5.950 s)")
     record.add_log(6.1, "inspector: token 4 visited")
     record.add_log(9.0, "Finished")
     assert record.localized == (2.0, (0.4, 0.0, 0.1))
     assert record.localization_error()[1] == pytest.approx(0.1)
-    assert record.on_token == [(6.0, 4)] and record.visited == [(6.1, 4)]
+    assert record.on_token == [(5.95, 4)] and record.visited == [(6.1, 4)]
     assert record.finished == 9.0
     assert record.driven(2.0, 9.0) == pytest.approx(1.4)
 
@@ -59,18 +60,35 @@ def test_found_tokens_are_judged_against_the_nearest_true_token_in_the_map_frame
     assert (tokens[6].x, tokens[6].y) == pytest.approx((0.0, -1.0))
 
 
-def test_a_sighting_between_two_truth_samples_counts_by_the_sample_after_the_report():
-    # 7token_round run 8 (seed 100): the Pixy saw token 16's edge at 24.84 s, the inspector
-    # reported at 24.86 s; the truth sample at 24.83 s shows the Pixy's view just short of the
-    # edge, the one at 24.87 s on it.
+def test_a_sighting_between_two_truth_samples_counts_by_the_sample_after_it():
+    # 7token_round run 8 (seed 100): the Pixy saw token 16's edge at 24.84 s; the truth sample
+    # at 24.83 s shows the Pixy's view just short of the edge, the one at 24.87 s on it.
     token = Token(16, 0.0, 0.0, 0.10, 0.0)
     record = RunRecord()
     record.add_truth(24.83, (-0.165, 0.0, 0.0))
     record.add_truth(24.87, (-0.155, 0.0, 0.0))
-    record.add_log(24.86, "inspector: on token 16 (pixy)")
+    record.add_log(24.86, "inspector: on token 16 (pixy at t=24.840 s)")
     assert record.unstood_tokens({16: token}) == []
-    record.add_log(26.0, "inspector: on token 16 (pixy)")   # nothing near that report
+    record.add_log(26.0, "inspector: on token 16 (pixy at t=26.000 s)")   # no truth on it then
     assert record.unstood_tokens({16: token}) == [16]
+
+
+def test_a_visit_is_judged_at_its_evidence_not_at_its_late_log_line():
+    # Turning on the spot at 2 rad/s with the Pixy's view on the token at 10 s, logged 0.75 s
+    # later (a busy machine): by then the view had swung off the token.
+    token = Token(3, 0.0, 0.0, 0.10, 0.0)
+    record = RunRecord()
+    for i in range(31):
+        record.add_truth(10.0 + i / 30.0, (-0.09, 0.0, 2.0 * i / 30.0))
+    assert sim_runs.on_token_by_truth(record.true_pose_at(10.0), token)
+    assert not sim_runs.on_token_by_truth(record.true_pose_at(10.75), token)
+    record.add_log(10.75, "inspector: on token 3 (pixy at t=10.000 s)")
+    assert record.unstood_tokens({3: token}) == []
+    # Held through empty messages, the sighting's stamp may trail the last true view by 0.1 s.
+    record.add_log(10.85, "inspector: on token 3 (pixy at t=10.100 s)")
+    assert record.unstood_tokens({3: token}) == []
+    record.add_log(10.9, "inspector: on token 3 (pixy at t=10.750 s)")
+    assert record.unstood_tokens({3: token}) == [3]
 
 
 def test_map_displacement_is_nil_on_a_true_map_and_finds_a_map_built_off_its_frame():

@@ -64,5 +64,5 @@ def test_a_sighting_is_judged_with_the_pose_of_its_time():
     assert check.judge(goal, 17.2, 17.17, history, [(late_pose_tf, 17.17)]) is None
     # Facing the goal at the sighting: a visit; an old sighting is none.
     history.add(17.18, (0.80, 0.02, math.atan2(0.065, 0.05)))
-    assert check.judge(goal, 17.25, 17.18, history, []) == "pixy"
+    assert check.judge(goal, 17.25, 17.18, history, []) == ("pixy", 17.18)
     assert check.judge(goal, 17.5, 17.18, history, []) is None
