@@ -2,7 +2,7 @@
 """Benchmark of phase 2 in the simulator: N random kidnapped starts per world, both strategies.
 
     bench_phase2.py [--runs 10] [--worlds small lab loop island LAB_MAP.yaml ...] [--speed 4]
-                    [--phase1 OUT]
+                    [--phase1 OUT] [--logs DIR]
 
 Each run launches launch/sim_phase2.launch on a master of its own, from the
 same random start for ``shortest_tour`` and the seed's ``nearest``, with a
@@ -72,17 +72,20 @@ def world_files(name, workdir, phase1_out=None):
     return name, stem + ".yaml", tokens, world, IDENTITY
 
 
-def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, port, workdir, time_limit):
+def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, port, workdir, time_limit,
+             log=None):
+    """One run's figures; log: a file for the launch's output (None: discarded)."""
     copy = os.path.join(workdir, "tokens_%s.json" % strategy)
     shutil.copyfile(tokens, copy)
     result = os.path.join(workdir, "result_%s.json" % strategy)
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
+    output = open(log, "w") if log else subprocess.DEVNULL
     launch = subprocess.Popen(
         ["roslaunch", "-p", str(port), os.path.join(ROOT, "launch", "sim_phase2.launch"),
          "world:=" + world_arg, "map_file:=" + map_yaml, "token_file:=" + copy,
          "start_x:=%r" % start[0], "start_y:=%r" % start[1], "start_yaw:=%r" % start[2],
          "strategy:=" + strategy, "speed:=%s" % speed],
-        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        env=env, stdout=output, stderr=subprocess.STDOUT)
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
                         "--map", map_yaml, "--tokens", tokens, "--world", world_arg,
@@ -91,6 +94,8 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, 
     finally:
         launch.terminate()
         launch.wait()
+        if log:
+            output.close()
     with open(result) as f:
         return json.load(f)
 
@@ -116,8 +121,11 @@ def monitor(args):
         record.add_truth(msg.header.stamp.to_sec(), (msg.pose.position.x, msg.pose.position.y,
                                                      yaw_from_quaternion(q.x, q.y, q.z, q.w)))
 
-    def on_bump(_msg):
+    bumps_at = []   # (sim s since the start, true x, y in the world): where to look
+
+    def on_bump(msg):
         record.bumps += 1
+        bumps_at.append((msg.header.stamp.to_sec() - (record.started or 0.0), msg.point.x, msg.point.y))
     rospy.Subscriber("/sim/true_pose", PoseStamped, on_truth)
     rospy.Subscriber("/sim/bump", PointStamped, on_bump)
     rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and record.add_log(
@@ -126,7 +134,7 @@ def monitor(args):
     while not rospy.is_shutdown() and record.finished is None and (
             not record.truth or record.truth[-1][0] - record.started < args.time_limit):
         time.sleep(0.2)
-    figures = {"finished": record.finished is not None, "bumps": record.bumps,
+    figures = {"finished": record.finished is not None, "bumps": record.bumps, "bumps_at": bumps_at,
                "visited": sorted(name for _, name in record.visited),
                "tokens": sorted(distances.positions)}
     if record.localized is not None:
@@ -177,11 +185,15 @@ def main():
     parser.add_argument("--map-in-world", type=float, nargs=3, default=IDENTITY, help=argparse.SUPPRESS)
     parser.add_argument("--phase1", help="phase 1 outputs per world (bench_mission.py --out, OUT/WORLD/): "
                         "run phase 2 on the maps and tokens phase 1 saved there")
+    parser.add_argument("--logs", help="keep each run's launch output in this folder "
+                        "(WORLD_RUN_STRATEGY.log)")
     args = parser.parse_args()
     if args.monitor:
         return monitor(args)
     rng = np.random.default_rng(args.seed)
     workdir = tempfile.mkdtemp(prefix="bench_phase2_")
+    if args.logs:
+        os.makedirs(args.logs, exist_ok=True)
     try:
         for name in args.worlds:
             world_arg, map_yaml, tokens, world, map_in_world = world_files(
@@ -191,8 +203,10 @@ def main():
             for run in range(args.runs):
                 start = sim_runs.random_start(world, reachable, rng)
                 for strategy in STRATEGIES:
+                    log = args.logs and os.path.join(args.logs, "%s_%d_%s.log" % (world.name, run, strategy))
                     result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy,
-                                      args.speed, args.port, workdir, args.time_limit)
+                                      args.speed, args.port, workdir, args.time_limit, log)
+                    result["start"] = start   # in the world frame, to repeat the run
                     results[strategy].append(result)
                     print("%s run %d %s: %s" % (world.name, run, strategy, json.dumps(result)),
                           flush=True)
