@@ -13,10 +13,19 @@ recovery, or when it takes longer than ``goal_timeout``.
 
 While ACTIVE the navigator replans every ``planner_period`` seconds and when
 the robot strays from the plan. When the controller reports BLOCKED for
-``controller_patience`` seconds, the scan points that are not walls of the
+``controller_patience`` seconds, or the robot makes no progress for
+``oscillation_timeout`` seconds, the scan points that are not walls of the
 map are added to the costmap and the path is replanned around them; if that
 does not help either, the recoveries run in turn (rotate, back off), each
 followed by a replan.
+
+Marked obstacles stay for later goals, as in move_base's obstacle layer: a
+wall that the map lost (a SLAM map can clear a thin wall seen from both
+sides) is there for good, and planning every later goal through the gap
+again would fail the same way. Should a new goal's first plan fail with
+them (no path, or the goal or the start in a marked cell: marks from a
+poor pose estimate), they are cleared and the goal is planned on the map
+alone (move_base's clear_costmap recovery).
 """
 
 import math
@@ -46,6 +55,11 @@ REASON_NO_MAP = "no_map"
 GOAL_FAILURES = {global_planner.REASON_OUTSIDE_MAP: REASON_GOAL_OUTSIDE_MAP,
                  global_planner.REASON_IN_OBSTACLE: REASON_GOAL_IN_WALL,
                  REASON_NO_MAP: REASON_NO_MAP}
+
+# First-plan failures that obstacles marked from scans may cause: a goal or start in a marked
+# cell, or marks that close every way.
+MARKS_MAY_CAUSE = (global_planner.REASON_IN_OBSTACLE, global_planner.REASON_NO_PATH,
+                   global_planner.REASON_START_BLOCKED)
 
 DEFAULTS = {
     "inscribed_radius": 0.105,       # m, Burger
@@ -88,6 +102,7 @@ class Navigator(object):
         self.costmap = None
         self.map_resolution = None
         self.map_origin = None
+        self._marked = None      # static obstacles plus those marked from scans, or None
         self.state = IDLE
         self.reason = ""
         self.message = ""
@@ -140,6 +155,12 @@ class Navigator(object):
         self._marked = obstacles_grid
         self.costmap = self._inflate(obstacles_grid)
 
+    def clear_marks(self):
+        """Forget the obstacles marked from scans: the costmap is the map's again."""
+        if self._marked is not None:
+            self._marked = None
+            self.costmap = self._inflate(self.static_obstacles)
+
     def _static_costmap(self):
         if self._marked is None:
             return self.costmap
@@ -158,9 +179,6 @@ class Navigator(object):
         self.recoveries = []
         self.recovery = None
         self.last_recovery_pose = None
-        if self.static_obstacles is not None and self._marked is not None:
-            self._marked = None
-            self.costmap = self._inflate(self.static_obstacles)
         self.state = ACTIVE
         self.recoveries = self._new_recoveries()
         self._replan(pose, now, first=True)
@@ -191,6 +209,9 @@ class Navigator(object):
         try:
             path, length = self.make_plan(pose, self.goal)
         except PlanningError as error:
+            if first and self._marked is not None and error.reason in MARKS_MAY_CAUSE:
+                self.clear_marks()
+                return self._replan(pose, now, first)
             if first or error.reason in GOAL_FAILURES:
                 self._finish(ABORTED, GOAL_FAILURES.get(error.reason, REASON_NO_PATH), str(error))
             return False
@@ -245,6 +266,8 @@ class Navigator(object):
         elif now - self.progress_time > self.p["oscillation_timeout"]:
             # Turning back and forth without getting anywhere is being blocked too.
             self.progress_pose, self.progress_time = pose, now
+            if self._replan_around(pose, obstacles, now):
+                return 0.0, 0.0
             return self._next_recovery(pose, obstacles, now, "no progress")
         if state != BLOCKED:
             self.blocked_since = None
@@ -254,12 +277,17 @@ class Navigator(object):
         if now - self.blocked_since < self.p["controller_patience"]:
             return 0.0, 0.0
         self.blocked_since = None
-        if not self.replanned_around:
-            self.replanned_around = True
-            self.mark_scan_obstacles(pose, obstacles)
-            if self._replan(pose, now):
-                return 0.0, 0.0
+        if self._replan_around(pose, obstacles, now):
+            return 0.0, 0.0
         return self._next_recovery(pose, obstacles, now, "blocked")
+
+    def _replan_around(self, pose, obstacles, now):
+        """Once per stretch of progress: mark the scan's obstacles and replan; False if not done."""
+        if self.replanned_around:
+            return False
+        self.replanned_around = True
+        self.mark_scan_obstacles(pose, obstacles)
+        return self._replan(pose, now)
 
     def _next_recovery(self, pose, obstacles, now, why):
         if self.state != ACTIVE:

@@ -34,3 +34,26 @@ def test_small_world_many_goals(small):
 
 def test_lab_world_goals(lab):
     run_goals(*lab, count=5, seed=2)
+
+
+def test_a_wall_the_map_lost_is_driven_round_now_and_planned_round_later(lab):
+    # Phase 1's lab map once lost 70 cm of the wall at y = 0.6 above the bottom corridor
+    # (SLAM cleared it, seeing it from both sides). The plan through the gap fails on the
+    # real wall; the robot must find the way round (10.9 m), and later goals must not try
+    # the gap again.
+    world, data, origin = lab
+    holed = data.copy()
+    rows = slice(int((0.5 - origin[1]) / 0.05), int((0.7 - origin[1]) / 0.05) + 1)
+    holed[rows, int((1.25 - origin[0]) / 0.05):int((1.95 - origin[0]) / 0.05) + 1] = 0
+    nav = Navigator()
+    nav.set_map(holed, 0.05, origin)
+    below, above = (1.6, 0.3, math.pi), (1.6, 0.9, 0.0)
+    assert nav.make_plan(below, above)[1] < 1.0
+    robot = Robot(world, drift=OdometryDrift.perfect(), pose=below)
+    lidar = Lidar(world, seed=3)
+    outcome = closed_loop.drive_to(nav, robot, lidar, above)
+    assert outcome.state == SUCCEEDED and outcome.bumps == 0, nav.message
+    outcome = closed_loop.drive_to(nav, robot, lidar, below)
+    assert outcome.state == SUCCEEDED and outcome.bumps == 0, nav.message
+    nav.set_goal(above, robot.pose, robot.time)
+    assert nav.plan_length > 5.0

@@ -1,6 +1,8 @@
 import numpy as np
+import pytest
 
 from grid_move_base import navigator
+from grid_move_base.global_planner import PlanningError
 from grid_move_base.navigator import ABORTED, ACTIVE, PREEMPTED, Navigator
 
 
@@ -35,6 +37,9 @@ def test_cancel_and_timeout():
     nav = room_navigator()
     assert nav.set_goal((1.5, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
     assert nav.plan[-1] == (1.5, 0.5)
+    # A mark on the goal itself (seen from a wrong pose) does not make it a goal in a wall.
+    nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
+    assert nav.set_goal((1.0, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
     nav.cancel()
     assert nav.state == PREEMPTED
     nav.p["goal_timeout"] = 5.0
@@ -55,3 +60,17 @@ def test_blocked_robot_recovers_then_aborts_stuck():
         assert (v, w) == (0.0, 0.0)
         t += 0.1
     assert nav.state == ABORTED and nav.reason == navigator.REASON_STUCK
+
+
+def test_marks_that_leave_a_new_goal_no_path_are_cleared():
+    nav = room_navigator()
+    # Scan points across the whole room at x = 1.0 (a phantom: the map has no wall there).
+    ys = np.arange(0.06, 0.95, 0.02)
+    nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.stack([np.full(len(ys), 1.0), ys], axis=1))
+    with pytest.raises(PlanningError):
+        nav.make_plan((0.5, 0.5, 0.0), (1.5, 0.5, 0.0))
+    assert nav.set_goal((1.5, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
+    assert nav.plan[-1] == (1.5, 0.5)
+    # A mark on the goal itself (seen from a wrong pose) does not make it a goal in a wall.
+    nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
+    assert nav.set_goal((1.0, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
