@@ -172,11 +172,12 @@ def summary(results):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=10)
-    parser.add_argument("--worlds", nargs="+", default=["small", "lab", "loop", "island"] + LAB_MAPS)
-    parser.add_argument("--speed", default="4")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--port", type=int, default=11680)
+    parser.add_argument("--runs", type=int, default=10, help="random starts per world")
+    parser.add_argument("--worlds", nargs="+", default=["small", "lab", "loop", "island"] + LAB_MAPS,
+                        help="shipped worlds, random:N, or map_server yaml files (their own world)")
+    parser.add_argument("--speed", default="4", help="simulation speed (times real time)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the start poses")
+    parser.add_argument("--port", type=int, default=11680, help="port of the runs' ROS master")
     parser.add_argument("--time-limit", type=float, default=900.0, help="sim s per run")
     parser.add_argument("--monitor", help=argparse.SUPPRESS)
     parser.add_argument("--map", help=argparse.SUPPRESS)
