@@ -22,10 +22,10 @@ followed by a replan.
 Marked obstacles stay for later goals, as in move_base's obstacle layer: a
 wall that the map lost (a SLAM map can clear a thin wall seen from both
 sides) is there for good, and planning every later goal through the gap
-again would fail the same way. Should a new goal's first plan fail with
-them (no path, or the goal or the start in a marked cell: marks from a
-poor pose estimate), they are cleared and the goal is planned on the map
-alone (move_base's clear_costmap recovery).
+again would fail the same way. They are cleared, and the goal planned on
+the map alone (move_base's clear_costmap recovery), when they cover the
+goal, or when a new goal's first plan fails with them: marks made from a
+poor pose estimate must not fail every goal after them.
 """
 
 import math
@@ -209,7 +209,8 @@ class Navigator(object):
         try:
             path, length = self.make_plan(pose, self.goal)
         except PlanningError as error:
-            if first and self._marked is not None and error.reason in MARKS_MAY_CAUSE:
+            if self._marked is not None and (error.reason == global_planner.REASON_IN_OBSTACLE or
+                                             first and error.reason in MARKS_MAY_CAUSE):
                 self.clear_marks()
                 return self._replan(pose, now, first)
             if first or error.reason in GOAL_FAILURES:

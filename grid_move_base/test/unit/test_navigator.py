@@ -37,9 +37,6 @@ def test_cancel_and_timeout():
     nav = room_navigator()
     assert nav.set_goal((1.5, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
     assert nav.plan[-1] == (1.5, 0.5)
-    # A mark on the goal itself (seen from a wrong pose) does not make it a goal in a wall.
-    nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
-    assert nav.set_goal((1.0, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
     nav.cancel()
     assert nav.state == PREEMPTED
     nav.p["goal_timeout"] = 5.0
@@ -62,7 +59,7 @@ def test_blocked_robot_recovers_then_aborts_stuck():
     assert nav.state == ABORTED and nav.reason == navigator.REASON_STUCK
 
 
-def test_marks_that_leave_a_new_goal_no_path_are_cleared():
+def test_marks_are_cleared_when_they_cover_the_goal_or_leave_a_new_goal_no_path():
     nav = room_navigator()
     # Scan points across the whole room at x = 1.0 (a phantom: the map has no wall there).
     ys = np.arange(0.06, 0.95, 0.02)
@@ -74,3 +71,7 @@ def test_marks_that_leave_a_new_goal_no_path_are_cleared():
     # A mark on the goal itself (seen from a wrong pose) does not make it a goal in a wall.
     nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
     assert nav.set_goal((1.0, 0.5, 0.0), (0.5, 0.5, 0.0), 0.0) == ACTIVE
+    # Nor does one made on the way, at the next periodic replan.
+    nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
+    nav.update((0.5, 0.5, 0.0), np.zeros((0, 2)), nav.p["planner_period"], 0.1)
+    assert nav.state == ACTIVE
