@@ -17,6 +17,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>scan_matching_slam</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>token_detector</exec_depend>
   <exec_depend>token_inspector</exec_depend>

@@ -5,7 +5,8 @@ A drifting Burger drives a depth-first tour of a lattice over the world
 (default: lab.yaml, lattice 0.6 m, i.e. every labyrinth piece) while the SLAM
 eats every 5 Hz scan. Prints the share of map wall cells within 5 cm of a true
 wall, the corrected pose error (median, max) against the truth at processed
-scans, and SLAM CPU seconds per simulated second. --world takes a path or
+scans, the true walls the map lost (stretches a planner would drive
+through), and SLAM CPU seconds per simulated second. --world takes a path or
 a name in labyrinth_sim/worlds (small, lab, loop, island), --seed a comma
 list (0,1,2): one run each.
 """
@@ -16,7 +17,7 @@ import numpy as np
 
 from labyrinth_sim.robot import OdometryDrift
 from labyrinth_sim.world_loaders import load_world
-from scan_matching_slam.evaluation import lattice_tour, lidar_offset, run_closed_loop, wall_accuracy
+from scan_matching_slam.evaluation import lattice_tour, lidar_offset, lost_walls, run_closed_loop, wall_accuracy
 from scan_matching_slam.slam import ScanMatchingSlam
 
 WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'labyrinth_sim', 'worlds')
@@ -45,6 +46,9 @@ def bench(world, spacing, seed, delta):
           % (world.name, seed, len(route), result.sim_time, slam.processed_scans, result.bumps))
     print('wall cells within 5 cm of a true wall: %.1f %% of %d' % (100.0 * share, cells))
     print('pose error: median %.3f m, max %.3f m' % (np.median(result.errors), result.errors.max()))
+    lost = lost_walls(world, slam.grid.occupancy(), slam.grid.origin, slam.grid.resolution)
+    print('lost walls: %d stretches%s' % (len(lost), ''.join(
+        ', %.2f m at (%.2f, %.2f)' % (length, x, y) for length, (x, y) in lost)))
     print('SLAM CPU: %.4f s per simulated s' % (result.slam_cpu_time / result.sim_time))
 
 

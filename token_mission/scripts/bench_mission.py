@@ -6,7 +6,8 @@
 Per world, token_mission.sim_run.run_mission (the README's mission command):
 phase 1, phase 2 from a random kidnapped start on phase 1's map and tokens,
 and the mission report in OUT/WORLD/. The table has a row per world: phase 1
-tokens found/true, position error median/max, phase 1 sim time; phase 2
+tokens found/true, position error median/max, phase 1 sim time, the metres
+of true wall phase 1's map lost (scan_matching_slam.evaluation.lost_walls); phase 2
 localization sim time, tokens visited/found, driven/optimal tour ratio (the
 optimum over the saved map's geodesics from the true pose where the tour
 began); bumps of both phases and the closest the footprint came to a wall
@@ -29,9 +30,9 @@ from labyrinth_sim.world import WorldError
 from token_mission.report import ReportError
 from token_mission.sim_run import MissionError, run_mission
 
-COLUMNS = ('world', 'p1 found', 'err med/max cm', 'p1 s', 'p2 loc s', 'visited', 'tour ratio', 'bumps',
-           'gap cm', 'mission s', 'wall s')
-WIDTHS = (12, 9, 15, 7, 9, 8, 11, 6, 7, 10, 7)
+COLUMNS = ('world', 'p1 found', 'err med/max cm', 'p1 s', 'lost m', 'p2 loc s', 'visited', 'tour ratio',
+           'bumps', 'gap cm', 'mission s', 'wall s')
+WIDTHS = (12, 9, 15, 7, 7, 9, 8, 11, 6, 7, 10, 7)
 NAV_BENCHMARKS = (('scan_matching_slam', 'bench_mapping.py'), ('particle_localization', 'bench_localization.py'),
                   ('grid_move_base', 'bench_planner.py'))
 
@@ -54,7 +55,9 @@ def row(world, report, wall):
     errors = '-' if p1['error_median'] is None else '%.1f/%.1f' % (100 * p1['error_median'], 100 * p1['error_max'])
     localizing = p2.get('phase_times', {}).get('localizing')
     ratio = p2.get('tour_ratio')
+    lost = p1.get('lost_walls')
     return (world, '%d/%d' % (p1['tokens_found'], p1['tokens_true']), errors, '%.0f%s' % (p1['sim_time'], mark(p1)),
+            '-' if lost is None else '%.2f' % sum(length for length, _, _ in lost),
             '-' if localizing is None else '%.1f' % localizing,
             '%d/%d' % (len(p2.get('tour', [])), p1['tokens_registered']) if p2 else '-',
             '-' if ratio is None else '%.3f' % ratio, str(p1['bumps'] + p2.get('bumps', 0)), closest(p1, p2),

@@ -8,18 +8,20 @@ Shared by the unit tests, the benchmark and the simulator rostest:
 - ``WaypointDriver``: turn on the spot, then drive straight, to each waypoint;
   it steers by the true pose: it is the test's scaffolding, not the mission;
 - ``run_closed_loop``: robot, lidar and SLAM stepped together;
-- ``wall_accuracy``: the share of the map's occupied cells near a true wall.
+- ``wall_accuracy``: the share of the map's occupied cells near a true wall;
+- ``lost_walls``: the true walls the map lets a planner through.
 """
 
 import math
 import time
 
 import numpy as np
+from scipy import ndimage
 
 from current_pos.planar import compose, inverse, normalize_angle
 from labyrinth_sim.lidar import ANGLE_INCREMENT, ANGLE_MIN, MOUNT_X, MOUNT_Y, RANGE_MIN, Lidar
 from labyrinth_sim.robot import Robot
-from scan_matching_slam.occupancy_grid import OCCUPIED
+from scan_matching_slam.occupancy_grid import OCCUPIED, UNKNOWN
 
 
 def _clear(world, xs, ys, clearance):
@@ -161,3 +163,40 @@ def wall_accuracy(world, grid_data, origin, resolution, tolerance=0.05):
     # one holding the wall face) from failing on rounding.
     near[far] = world.distance_to_walls(wx[far], wy[far]) <= tolerance + 1e-9
     return float(near.mean()), len(rows)
+
+
+def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.01, min_length=0.1):
+    """Stretches of true wall the map has lost: [(length m, (x, y) in the map frame)], longest first.
+
+    A point inside a wall (sampled every step metres) is lost when no
+    occupied or unknown cell, what a planner takes for an obstacle, lies
+    within one cell of the cell holding it: a planner would drive through.
+    Touching lost points form a stretch, as long as its longer extent;
+    stretches shorter than min_length are left out (the planner's
+    inflation closes them). grid_data and origin as in wall_accuracy;
+    map_in_world: the map frame's pose in the world (default: the start).
+    """
+    data = np.asarray(grid_data)
+    blocking = ndimage.binary_dilation((data == OCCUPIED) | (data == UNKNOWN), np.ones((3, 3), bool))
+    xmin, ymin, xmax, ymax = world.bounds
+    wx, wy = np.meshgrid(np.arange(xmin, xmax, step), np.arange(ymin, ymax, step))
+    solid = world.is_solid(wx.ravel(), wy.ravel()).reshape(wx.shape)
+    x0, y0, yaw = world.start if map_in_world is None else map_in_world
+    c, s = math.cos(yaw), math.sin(yaw)
+    xs = c * (wx - x0) + s * (wy - y0)
+    ys = -s * (wx - x0) + c * (wy - y0)
+    cols = np.floor((xs - origin[0]) / resolution).astype(int)
+    rows = np.floor((ys - origin[1]) / resolution).astype(int)
+    inside = (rows >= 0) & (rows < data.shape[0]) & (cols >= 0) & (cols < data.shape[1])
+    lost = np.zeros(solid.shape, bool)   # beyond the map: never seen, and no way there either
+    seen = solid & inside
+    lost[seen] = ~blocking[rows[seen], cols[seen]]
+    labels, count = ndimage.label(lost, np.ones((3, 3), bool))
+    stretches = []
+    for i, box in enumerate(ndimage.find_objects(labels)):
+        length = step * max(box[0].stop - box[0].start, box[1].stop - box[1].start)
+        if length >= min_length:
+            r, k = ndimage.center_of_mass(labels[box] == i + 1)
+            r, k = int(round(r)) + box[0].start, int(round(k)) + box[1].start
+            stretches.append((length, (float(xs[r, k]), float(ys[r, k]))))
+    return sorted(stretches, reverse=True)

@@ -11,7 +11,7 @@ import pytest
 
 from labyrinth_sim.robot import OdometryDrift
 from labyrinth_sim.world_loaders import load_world
-from scan_matching_slam.evaluation import lattice_tour, lidar_offset, run_closed_loop, wall_accuracy
+from scan_matching_slam.evaluation import lattice_tour, lidar_offset, lost_walls, run_closed_loop, wall_accuracy
 from scan_matching_slam.slam import ScanMatchingSlam
 
 SMALL = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..',
@@ -42,6 +42,20 @@ def test_map_walls_lie_on_true_walls(world, run):
                                  run.slam.grid.resolution)
     assert cells > 300
     assert share >= 0.95
+
+
+def test_the_map_loses_no_wall_and_a_cut_one_is_found(world, run):
+    grid = run.slam.grid
+    assert lost_walls(world, grid.occupancy(), grid.origin, grid.resolution) == []
+    # A 40 cm band of the map made free: every wall across it is lost there, but for the
+    # cell at each side that still has a wall cell beside it.
+    cut = grid.occupancy()
+    left = int((0.5 - grid.origin[0]) / grid.resolution)
+    cut[:, left:left + 8] = 0
+    lost = lost_walls(world, cut, grid.origin, grid.resolution)
+    assert lost
+    for length, (x, _) in lost:
+        assert 0.25 <= length <= 0.35 and 0.5 <= x <= 0.9
 
 
 def test_corrected_pose_stays_within_5_cm(run):

@@ -20,6 +20,7 @@ from labyrinth_sim.world_loaders import resolve_world
 from map_files.atomic_file import write_atomically
 from map_files.map_io import MapError, load_map
 from token_detector.token_registry import TokenFileError, read_tokens
+from scan_matching_slam.evaluation import lost_walls
 from token_inspector import sim_runs
 from token_mission.evaluation import Point, path_length, run_metrics, split_at_jumps, stopped_by_itself
 from token_mission.recording import RecordingError, read_recording
@@ -74,6 +75,9 @@ def summary_lines(report):
             lines.append('  tour %.1f m, %.2f x the optimum' % (m['tour_driven'], m['tour_ratio']))
         times = ', '.join('%s %.0f' % item for item in m['phase_times'].items())  # in the order entered
         lines.append('  sim %.0f s (%s)' % (m['sim_time'], times or 'no phases'))
+        if 'lost_walls' in m:
+            lines.append('  map lost %s' % (', '.join('%.2f m of wall at (%.2f, %.2f)' % tuple(stretch)
+                                                     for stretch in m['lost_walls']) or 'no wall'))
         closest = m.get('closest_to_walls')
         lines.append('  driven %.1f m, bumps %d%s' % (m['distance'], m['bumps'], '' if closest is None else
                                                        ', closest to a wall %s' % centimetres(closest)))
@@ -143,6 +147,10 @@ def make_report(folder, worlds_dir, world_name=None):
             continue
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
         report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[phase]))
+        if phase == 'phase1' and worlds.get(names[phase]) is not None:
+            # Walls the saved map lost: phase 2's planners would drive into them.
+            report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
+                worlds[names[phase]], grid.data, grid.origin[:2], grid.resolution, start)]
         if phase == 'phase2':
             report[phase].update(tour_figures(run, in_map, folder))
         layers.trajectories.append(('phase %s true path' % phase[-1], pieces))
