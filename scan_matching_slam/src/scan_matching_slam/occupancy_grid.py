@@ -28,7 +28,8 @@ BEARING_BINS sectors: the two faces of a 5 cm wall lie in neighbouring cells,
 and only the side they were seen from tells them apart. Beams that graze a
 thin wall from either side still share a sector, so each cell also sums the
 directions its beams travelled: a face is only ever seen from its front,
-which the scan matcher checks.
+which the scan matcher checks, and only beams that travel as those that saw
+it may clear it.
 
 The grid grows in whole metres whenever a scan reaches beyond its edge, so the
 robot may start anywhere and explore any labyrinth.
@@ -62,6 +63,8 @@ GROW_STEP = 1.0   # metres added beyond a scan that leaves the grid
 # w sin(b) for the beams' world bearings b.
 BEARING_BINS = 8
 HIT_STAT_COUNT = 8
+# A beam clears a cell's wall face only within this angle (rad) of the beams that saw it.
+CLEARING_CONE = math.radians(45.0)
 
 
 def bearing_bin(bearings):
@@ -70,7 +73,7 @@ def bearing_bin(bearings):
 
 
 def ray_cells(start, ends):
-    """Cells (rows, cols) on the lines from cell start to each end cell.
+    """Cells (rows, cols) on the lines from cell start to each end cell, and the ray of each.
 
     The end cells themselves are left out: they hold the obstacle.
     """
@@ -80,13 +83,13 @@ def ray_cells(start, ends):
     steps = np.maximum(np.abs(dr), np.abs(dc))
     total = int(steps.sum())
     if total == 0:
-        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
     ray = np.repeat(np.arange(len(ends)), steps)
     k = np.arange(total) - np.repeat(np.cumsum(steps) - steps, steps)
     t = k / steps[ray].astype(float)
     rows = r0 + np.rint(t * dr[ray]).astype(np.int64)
     cols = c0 + np.rint(t * dc[ray]).astype(np.int64)
-    return rows, cols
+    return rows, cols, ray
 
 
 class LogOddsGrid(object):
@@ -176,10 +179,14 @@ class LogOddsGrid(object):
 
         sensor = self.cells(sensor_xy[0], sensor_xy[1])
         end_rows, end_cols = self.cells(ends[:, 0], ends[:, 1])
-        free_rows, free_cols = ray_cells(sensor, np.stack([end_rows, end_cols], axis=1))
+        free_rows, free_cols, free_rays = ray_cells(sensor, np.stack([end_rows, end_cols], axis=1))
         # Cells where a beam ended without a hit are free too.
         free_rows = np.concatenate([free_rows, end_rows[len(hits):]])
         free_cols = np.concatenate([free_cols, end_cols[len(hits):]])
+        free_rays = np.concatenate([free_rays, np.arange(len(hits), len(ends))])
+        keep = self._may_clear(free_rows, free_cols,
+                               np.arctan2(ends[:, 1] - sensor_xy[1], ends[:, 0] - sensor_xy[0])[free_rays])
+        free_rows, free_cols = free_rows[keep], free_cols[keep]
         width = self.shape[1]
         size = self.log_odds.size
         hit_count = np.bincount(end_rows[:len(hits)] * width + end_cols[:len(hits)], minlength=size)
@@ -204,6 +211,25 @@ class LogOddsGrid(object):
         flat[marked] += self.hit * strength[marked]
         flat[miss_count > hit_count] += self.miss
         np.clip(flat, self.clamp[0], self.clamp[1], out=flat)
+
+    def _may_clear(self, rows, cols, bearings):
+        """Whether beams of these world bearings (rad) may count a miss in these cells.
+
+        A cell that holds a wall face (published occupied) is cleared only by
+        a beam travelling within CLEARING_CONE of the beams that saw the
+        face: only those show that the face is not there. A beam that
+        grazes the face, or comes from the wall's other side, crosses the
+        cell only by a small pose error: eleven scans of a turn on the spot
+        0.04 rad off wiped 32 cm of a 5 cm wall beside the robot out.
+        """
+        may = self.log_odds[rows, cols] <= OCCUPIED_LOG_ODDS
+        faces = np.nonzero(~may)[0]
+        rows, cols = rows[faces], cols[faces]
+        seen = self.hit_stats[:, 0, rows, cols].sum(axis=0)
+        towards = self.hit_stats[:, 6:8, rows, cols].sum(axis=0)
+        along = np.cos(bearings[faces]) * towards[0] + np.sin(bearings[faces]) * towards[1]
+        may[faces] = along >= math.cos(CLEARING_CONE) * seen
+        return may
 
     def occupied(self):
         """Boolean grid of cells more likely occupied than not."""

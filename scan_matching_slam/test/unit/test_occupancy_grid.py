@@ -5,11 +5,12 @@ from scan_matching_slam.occupancy_grid import FREE, OCCUPIED, UNKNOWN, LogOddsGr
 
 
 def test_ray_cells_visit_one_cell_per_step_and_leave_out_the_end():
-    rows, cols = ray_cells((0, 0), np.array([[0, 4], [3, 3], [-2, 0]]))
+    rows, cols, rays = ray_cells((0, 0), np.array([[0, 4], [3, 3], [-2, 0]]))
     cells = list(zip(rows.tolist(), cols.tolist()))
     assert cells == [(0, 0), (0, 1), (0, 2), (0, 3),
                      (0, 0), (1, 1), (2, 2),
                      (0, 0), (-1, 0)]
+    assert rays.tolist() == [0, 0, 0, 0, 1, 1, 1, 2, 2]
 
 
 def test_a_wall_seen_twice_is_occupied_and_the_way_to_it_free():
@@ -66,3 +67,24 @@ def test_stray_far_hits_in_front_of_a_wall_do_not_thicken_it():
         assert (grid.log_odds[10, 29] > 0.0) == occupied_in_front
         assert (grid.occupancy()[10, 29] == OCCUPIED) == occupied_in_front
         assert grid.occupancy()[10, 30] == OCCUPIED
+
+
+def test_beams_grazing_a_wall_or_from_its_back_leave_it_but_those_that_saw_it_clear_it():
+    grid = LogOddsGrid(0.1, (0.0, 0.0, 2.0, 1.2))
+    wall = np.array([[x, 0.52] for x in np.arange(0.75, 1.3, 0.1)])   # cells (5, 7..12), seen from below
+    for _ in range(4):
+        grid.integrate((1.0, 0.05), wall)
+    assert (grid.occupancy()[5, 7:13] == OCCUPIED).all()
+    # A scan a few degrees off, taken along the wall: its beams cross the wall's cells
+    # at a glance; and beams from the wall's far side (a pose error across a thin wall).
+    glancing = np.array([[1.95, 0.6 + 0.01 * k] for k in range(8)])
+    behind = np.array([[x, 0.15] for x in np.arange(0.75, 1.3, 0.1)])
+    for _ in range(20):
+        grid.integrate((0.05, 0.45), glancing)
+        grid.integrate((1.0, 1.15), behind)
+    assert (grid.occupancy()[5, 7:13] == OCCUPIED).all()
+    # Beams that travel as those that saw the wall, and pass where it was: it is gone.
+    beyond = np.array([[x, 1.15] for x in np.arange(0.45, 1.6, 0.05)])
+    for _ in range(20):
+        grid.integrate((1.0, 0.05), beyond)
+    assert (grid.occupancy()[5, 7:13] == FREE).all()
