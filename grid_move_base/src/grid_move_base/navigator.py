@@ -20,9 +20,9 @@ does not help either, the recoveries run in turn (rotate, back off), each
 followed by a replan.
 
 Marked obstacles stay for later goals, as in move_base's obstacle layer: a
-wall that the map lost (a SLAM map can clear a thin wall seen from both
-sides) is there for good, and planning every later goal through the gap
-again would fail the same way. They are cleared, and the goal planned on
+wall that the map lost (a SLAM map can lose a stretch of a thin wall) is
+there for good, and planning every later goal through the gap again would
+fail the same way. They are cleared, and the goal planned on
 the map alone (move_base's clear_costmap recovery), when they cover the
 goal, or when a new goal's first plan fails with them: marks made from a
 poor pose estimate must not fail every goal after them.
@@ -56,8 +56,8 @@ GOAL_FAILURES = {global_planner.REASON_OUTSIDE_MAP: REASON_GOAL_OUTSIDE_MAP,
                  global_planner.REASON_IN_OBSTACLE: REASON_GOAL_IN_WALL,
                  REASON_NO_MAP: REASON_NO_MAP}
 
-# First-plan failures that obstacles marked from scans may cause: a goal or start in a marked
-# cell, or marks that close every way.
+# Failures of a goal's first plan that obstacles marked from scans may cause: a goal or start
+# in a marked cell, or marks that close every way (a goal in a marked cell, at any replan).
 MARKS_MAY_CAUSE = (global_planner.REASON_IN_OBSTACLE, global_planner.REASON_NO_PATH,
                    global_planner.REASON_START_BLOCKED)
 

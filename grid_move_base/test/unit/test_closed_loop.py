@@ -37,8 +37,8 @@ def test_lab_world_goals(lab):
 
 
 def test_a_wall_the_map_lost_is_driven_round_now_and_planned_round_later(lab):
-    # Phase 1's lab map once lost 70 cm of the wall at y = 0.6 above the bottom corridor
-    # (SLAM cleared it, seeing it from both sides). The plan through the gap fails on the
+    # Phase 1's lab map once lost 50 cm of the wall at y = 0.6 above the bottom corridor
+    # (beams that only grazed it cleared it); here 70 cm of it are cut out. The plan through the gap fails on the
     # real wall; the robot must find the way round (10.9 m), and later goals must not try
     # the gap again.
     world, data, origin = lab
