@@ -99,6 +99,7 @@ class Navigator(object):
         self.p = dict(DEFAULTS, **params)
         self.controller = DynamicWindowController(**(controller_params or {}))
         self.static_obstacles = None
+        self.static_costmap = None   # the map's own, kept: marks come and go on top of it
         self.costmap = None
         self.map_resolution = None
         self.map_origin = None
@@ -117,7 +118,8 @@ class Navigator(object):
         self.static_obstacles = costmap_module.obstacle_cells(occupancy)
         self.map_resolution = float(resolution)
         self.map_origin = tuple(origin)
-        self.costmap = self._inflate(self.static_obstacles)
+        self.static_costmap = self._inflate(self.static_obstacles)
+        self.costmap = self.static_costmap
         self._marked = None
 
     def _inflate(self, obstacles):
@@ -146,7 +148,7 @@ class Navigator(object):
         height, width = self.static_obstacles.shape
         inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
         rows, cols = rows[inside], cols[inside]
-        static_distance = self._static_costmap().distance[rows, cols]
+        static_distance = self.static_costmap.distance[rows, cols]
         new = static_distance > self.p["obstacle_min_wall_distance"]
         if not new.any():
             return
@@ -159,12 +161,7 @@ class Navigator(object):
         """Forget the obstacles marked from scans: the costmap is the map's again."""
         if self._marked is not None:
             self._marked = None
-            self.costmap = self._inflate(self.static_obstacles)
-
-    def _static_costmap(self):
-        if self._marked is None:
-            return self.costmap
-        return self._inflate(self.static_obstacles)
+            self.costmap = self.static_costmap
 
     # Goals --------------------------------------------------------------
 

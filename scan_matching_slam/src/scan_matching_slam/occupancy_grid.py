@@ -184,8 +184,8 @@ class LogOddsGrid(object):
         free_rows = np.concatenate([free_rows, end_rows[len(hits):]])
         free_cols = np.concatenate([free_cols, end_cols[len(hits):]])
         free_rays = np.concatenate([free_rays, np.arange(len(hits), len(ends))])
-        keep = self._may_clear(free_rows, free_cols,
-                               np.arctan2(ends[:, 1] - sensor_xy[1], ends[:, 0] - sensor_xy[0])[free_rays])
+        bearings = np.arctan2(ends[:, 1] - sensor_xy[1], ends[:, 0] - sensor_xy[0])
+        keep = self._may_clear(free_rows, free_cols, free_rays, bearings)
         free_rows, free_cols = free_rows[keep], free_cols[keep]
         width = self.shape[1]
         size = self.log_odds.size
@@ -193,7 +193,7 @@ class LogOddsGrid(object):
         miss_count = np.bincount(free_rows * width + free_cols, minlength=size)
         w = np.ones(len(hits)) if hit_weights is None else np.asarray(hit_weights, dtype=float)
         hx, hy = hits[:, 0], hits[:, 1]
-        bearing = np.arctan2(hy - sensor_xy[1], hx - sensor_xy[0])
+        bearing = bearings[:len(hits)]
         sector = bearing_bin(bearing)
         values = np.stack([w, w * hx, w * hy, w * hx * hx, w * hx * hy, w * hy * hy,
                            w * np.cos(bearing), w * np.sin(bearing)])
@@ -212,8 +212,8 @@ class LogOddsGrid(object):
         flat[miss_count > hit_count] += self.miss
         np.clip(flat, self.clamp[0], self.clamp[1], out=flat)
 
-    def _may_clear(self, rows, cols, bearings):
-        """Whether beams of these world bearings (rad) may count a miss in these cells.
+    def _may_clear(self, rows, cols, rays, bearings):
+        """Whether the beams rays (indices into bearings, world rad) may count a miss in these cells.
 
         A cell that holds a wall face (published occupied) is cleared only by
         a beam travelling within CLEARING_CONE of the beams that saw the
@@ -227,7 +227,8 @@ class LogOddsGrid(object):
         rows, cols = rows[faces], cols[faces]
         seen = self.hit_stats[:, 0, rows, cols].sum(axis=0)
         towards = self.hit_stats[:, 6:8, rows, cols].sum(axis=0)
-        along = np.cos(bearings[faces]) * towards[0] + np.sin(bearings[faces]) * towards[1]
+        beam = bearings[rays[faces]]
+        along = np.cos(beam) * towards[0] + np.sin(beam) * towards[1]
         may[faces] = along >= math.cos(CLEARING_CONE) * seen
         return may
 
