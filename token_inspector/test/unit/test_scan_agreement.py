@@ -1,0 +1,79 @@
+"""ScanAgreement on a hand-made corridor: beams ending on its walls, or beside them."""
+import math
+
+import numpy as np
+import pytest
+from nav_msgs.msg import OccupancyGrid
+
+from token_inspector.scan_agreement import ScanAgreement
+
+RESOLUTION = 0.05
+
+
+def corridor():
+    """Occupancy values of a 3 m x 1 m box (walls one cell thick), origin (-1, -0.5)."""
+    data = np.zeros((20, 60), dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = 100
+    return data
+
+
+def scan_from(x, y, walls=(-0.45, 0.45, -0.95, 1.95), count=72):
+    """Exact ranges from (x, y), heading 0, to the faces of the box's walls."""
+    angles = np.linspace(-math.pi, math.pi, count, endpoint=False)
+    bottom, top, left, right = walls
+    ranges = []
+    for a in angles:
+        c, s = math.cos(a), math.sin(a)
+        hits = [(w - y) / s for w in (bottom, top) if abs(s) > 1e-9 and (w - y) / s > 0]
+        hits += [(w - x) / c for w in (left, right) if abs(c) > 1e-9 and (w - x) / c > 0]
+        ranges.append(min(hits))
+    return np.array(ranges), angles
+
+
+def agreement():
+    return ScanAgreement(corridor() >= 65, RESOLUTION, (-1.0, -0.5, 0.0), tolerance=0.05)
+
+
+def test_every_beam_ends_on_a_wall_from_the_true_pose():
+    ranges, angles = scan_from(0.3, 0.1)
+    assert agreement().fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) == 1.0
+
+
+def test_a_pose_across_the_corridor_leaves_the_side_walls_missed():
+    ranges, angles = scan_from(0.3, 0.1)
+    share = agreement().fraction((0.3, -0.15, 0.0), ranges, angles, 0.12, 3.5)
+    assert share < 0.5
+
+
+def test_a_turned_pose_misses_most_beams():
+    ranges, angles = scan_from(0.3, 0.1)
+    assert agreement().fraction((0.3, 0.1, 0.3), ranges, angles, 0.12, 3.5) < 0.5
+
+
+def test_readings_without_a_return_are_left_out():
+    ranges, angles = scan_from(0.3, 0.1)
+    ranges[::2] = [0.0, np.inf, np.nan, 3.5] * (len(ranges) // 8)
+    assert agreement().fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) == 1.0
+    assert agreement().fraction((0.3, 0.1, 0.0), np.zeros(4), np.zeros(4), 0.12, 3.5) is None
+
+
+def test_end_points_off_the_map_do_not_fit():
+    ranges, angles = scan_from(0.3, 0.1, walls=(-0.45, 0.45, -0.95, 2.5))
+    share = agreement().fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5)
+    assert 0.0 < share < 1.0
+
+
+def test_from_message_reads_the_grid_and_its_origin():
+    grid = OccupancyGrid()
+    grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
+    grid.info.origin.position.x, grid.info.origin.position.y = -1.0, -0.5
+    grid.info.origin.orientation.w = 1.0
+    grid.data = corridor().ravel().tolist()
+    ranges, angles = scan_from(0.3, 0.1)
+    assert ScanAgreement.from_message(grid).fraction((0.3, 0.1, 0.0), ranges, angles,
+                                                     0.12, 3.5) == 1.0
+
+
+def test_tolerance_must_be_positive():
+    with pytest.raises(ValueError):
+        ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
