@@ -26,6 +26,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
   <exec_depend>token_detector</exec_depend>
   <!-- custom_navigation.launch stand_ins:=false: the real map_server, amcl and move_base
        as the robot's remote PC runs them (not installable on plain Debian). -->

@@ -4,7 +4,7 @@ At the start of phase 2 the robot stands somewhere in the known labyrinth
 (kidnapped). The inspector asks amcl for global localization and then
 wall-follows, so the scans keep changing and the particle cloud can
 collapse onto the one place that explains them. The estimate is trusted
-once both hold:
+once all of these hold:
 
 - at least ``min_time`` seconds have passed since global localization
   started: right after the spread the covariance of a few look-alike
@@ -12,12 +12,19 @@ once both hold:
 - the variances of x, y and yaw (the diagonal entries 0, 7 and 35 of
   amcl_pose's row-major 6 x 6 covariance) are all below their thresholds
   (seed: 0.007 for each). z, roll and pitch do not exist for a ground robot
-  and the off-diagonal terms say nothing about how sure amcl is.
+  and the off-diagonal terms say nothing about how sure amcl is;
+- beyond the seed: the estimate has moved ``confirm_distance`` metres with
+  every estimate on the way passing the two tests above and its scan
+  fitting the map there (a share of at least ``min_agreement``, see
+  token_inspector.scan_agreement). A tight cloud in a look-alike place
+  fits its first scans, but not those a few metres on. Both 0 give the
+  seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
 """
 
+import math
 from collections import namedtuple
 
 from token_detector.behaviours import Arbiter
@@ -43,21 +50,32 @@ class LocalizationGate(object):
 
     min_time: s after start() before any estimate may pass.
     max_var_x, max_var_y, max_var_yaw: variance thresholds (seed: 0.007 each).
+    min_agreement: share of each confirming estimate's scan that must fit the map.
+    confirm_distance: m the estimate must move while confirming.
     """
 
-    def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007):
+    def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
+                 min_agreement=0.9, confirm_distance=1.5):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
             raise ValueError("variance thresholds must be positive")
+        if not 0.0 <= min_agreement <= 1.0:
+            raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
+        if confirm_distance < 0.0:
+            raise ValueError("confirm_distance must not be negative, got %r" % confirm_distance)
         self.min_time = float(min_time)
         self.max_var = (float(max_var_x), float(max_var_y), float(max_var_yaw))
+        self.min_agreement = float(min_agreement)
+        self.confirm_distance = float(confirm_distance)
         self.started = None
+        self.confirming = None  # (latest Estimate, m moved) of the current confirming stretch
         self.localized = None   # the Estimate that passed the gate
 
     def start(self, now):
         """Global localization was triggered at time now (s): forget any earlier result."""
         self.started = float(now)
+        self.confirming = None
         self.localized = None
 
     def confident(self, estimate):
@@ -65,13 +83,33 @@ class LocalizationGate(object):
         variances = (estimate.var_x, estimate.var_y, estimate.var_yaw)
         return all(var < limit for var, limit in zip(variances, self.max_var))
 
-    def update(self, estimate):
-        """Take one estimate; True once the robot counts as localized (it stays so)."""
+    def fits(self, agreement):
+        """Does a scan with this share of beams on the map's walls fit? (None: not measured.)"""
+        if self.min_agreement == 0.0:
+            return True
+        return agreement is not None and agreement >= self.min_agreement
+
+    def update(self, estimate, agreement=None):
+        """Take one estimate and the share of its scan on the map's walls there.
+
+        True once the robot counts as localized (it stays so). An estimate
+        that fails a test ends the confirming stretch; the next good one
+        starts a new one.
+        """
         if self.localized is not None:
             return True
         if self.started is None or estimate.stamp <= self.started:
             return False
-        if estimate.stamp - self.started >= self.min_time and self.confident(estimate):
+        if (estimate.stamp - self.started < self.min_time or not self.confident(estimate)
+                or not self.fits(agreement)):
+            self.confirming = None
+            return False
+        moved = 0.0
+        if self.confirming is not None:
+            previous, moved = self.confirming
+            moved += math.hypot(estimate.x - previous.x, estimate.y - previous.y)
+        self.confirming = (estimate, moved)
+        if moved >= self.confirm_distance:
             self.localized = estimate
         return self.localized is not None
 
@@ -92,9 +130,9 @@ class WallLocalizer(object):
     def localized(self):
         return self.gate.localized is not None
 
-    def update(self, estimate):
-        """Take one amcl estimate; True once localized."""
-        return self.gate.update(estimate)
+    def update(self, estimate, agreement=None):
+        """Take one amcl estimate and its scan's agreement with the map; True once localized."""
+        return self.gate.update(estimate, agreement)
 
     def step(self, percepts):
         """(linear, angular) while localizing; standing still once localized."""

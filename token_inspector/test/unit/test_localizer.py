@@ -16,8 +16,13 @@ def covariance(var_x, var_y, var_yaw):
     return cov
 
 
-def estimate(stamp, var=0.001):
-    return estimate_from_covariance(stamp, (1.0, 2.0, 0.5), covariance(var, var, var))
+def estimate(stamp, var=0.001, x=1.0):
+    return estimate_from_covariance(stamp, (x, 2.0, 0.5), covariance(var, var, var))
+
+
+def seed_gate(**params):
+    """The seed's gate: variances and time only."""
+    return LocalizationGate(min_agreement=0.0, confirm_distance=0.0, **params)
 
 
 def test_covariance_diagonal_is_read_from_row_major_entries():
@@ -32,12 +37,12 @@ def test_covariance_of_wrong_size_is_rejected():
 
 
 def test_nothing_passes_before_start():
-    gate = LocalizationGate()
+    gate = seed_gate()
     assert not gate.update(estimate(10.0))
 
 
 def test_confident_estimate_waits_for_min_time():
-    gate = LocalizationGate(min_time=3.0)
+    gate = seed_gate(min_time=3.0)
     gate.start(100.0)
     assert not gate.update(estimate(100.5))
     assert not gate.update(estimate(102.9))
@@ -46,7 +51,7 @@ def test_confident_estimate_waits_for_min_time():
 
 
 def test_estimates_from_before_the_start_never_count():
-    gate = LocalizationGate(min_time=0.0)
+    gate = seed_gate(min_time=0.0)
     gate.start(100.0)
     assert not gate.update(estimate(99.0))
     assert not gate.update(estimate(100.0))
@@ -55,14 +60,14 @@ def test_estimates_from_before_the_start_never_count():
 @pytest.mark.parametrize("variances", [(0.008, 0.001, 0.001), (0.001, 0.007, 0.001),
                                        (0.001, 0.001, 0.05)])
 def test_each_variance_must_be_below_its_threshold(variances):
-    gate = LocalizationGate(min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007)
+    gate = seed_gate(min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007)
     gate.start(0.0)
     e = estimate_from_covariance(10.0, (0, 0, 0), covariance(*variances))
     assert not gate.update(e)
 
 
 def test_localized_stays_localized_and_restart_forgets():
-    gate = LocalizationGate(min_time=1.0)
+    gate = seed_gate(min_time=1.0)
     gate.start(0.0)
     assert gate.update(estimate(2.0))
     assert gate.update(estimate(3.0, var=1.0))
@@ -76,10 +81,36 @@ def test_bad_parameters_are_rejected():
         LocalizationGate(min_time=-1.0)
     with pytest.raises(ValueError):
         LocalizationGate(max_var_yaw=0.0)
+    with pytest.raises(ValueError):
+        LocalizationGate(min_agreement=1.5)
+    with pytest.raises(ValueError):
+        LocalizationGate(confirm_distance=-0.1)
+
+
+def test_estimate_must_move_the_confirm_distance_with_each_scan_fitting():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
+    gate.start(0.0)
+    assert not gate.update(estimate(1.0, x=0.0), 0.97)
+    assert not gate.update(estimate(2.0, x=0.6), 0.95)
+    assert gate.update(estimate(3.0, x=1.0), 0.92)
+    assert gate.localized.x == 1.0
+
+
+@pytest.mark.parametrize("broken", [dict(agreement=0.72), dict(agreement=None),
+                                    dict(agreement=0.97, var=0.05)])
+def test_a_scan_off_the_map_or_a_loose_cloud_starts_the_confirming_stretch_anew(broken):
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
+    gate.start(0.0)
+    gate.update(estimate(1.0, x=0.0), 0.97)
+    gate.update(estimate(2.0, x=0.8), 0.97)
+    assert not gate.update(estimate(3.0, x=1.0, var=broken.get("var", 0.001)), broken["agreement"])
+    assert not gate.update(estimate(4.0, x=1.5), 0.97)
+    assert not gate.update(estimate(5.0, x=2.4), 0.97)
+    assert gate.update(estimate(6.0, x=2.5), 0.97)
 
 
 def test_wall_localizer_follows_the_wall_then_stands_still():
-    gate = LocalizationGate(min_time=1.0)
+    gate = seed_gate(min_time=1.0)
     localizer = WallLocalizer(gate, WallFollowingParams())
     gate.start(0.0)
     beside_wall = Percepts(sectors={"left": 0.2, "front_left": 0.2 / math.sin(math.radians(60))},
