@@ -8,11 +8,14 @@ max_var_x: 0.007              # (seed) m^2, amcl_pose covariance[0]
 max_var_y: 0.007              # (seed) m^2, covariance[7]
 max_var_yaw: 0.007            # (seed) rad^2, covariance[35]
 # Beyond the seed: a tight cloud on a look-alike place passes the variances, so the estimate
-# must also move confirm_distance with each scan on the way fitting the map there
-# (token_inspector.scan_agreement). 0 and 0 give the seed's gate.
+# must also come confirm_distance (straight line) from where it was first sure, or
+# confirm_path along its way (circling an island), each scan on the way fitting the map there
+# (token_inspector.scan_agreement). Measured on recorded lab runs: 0.8 m straight, or 1.5 m
+# along, passed a look-alike place 1.1 m off. confirm_distance 0: the seed's gate.
 min_scan_agreement: 0.9       # share of the scan's beams ending within the tolerance of a wall
 scan_agreement_tolerance: 0.05  # m from a beam's end point to the map's nearest wall face
-confirm_distance: 1.5         # m the confident, fitting estimate must move
+confirm_distance: 1.2         # m, straight line from the first sure estimate
+confirm_path: 3.0             # m along the estimates (the lab's smallest island loop is 3.3 m)
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 

@@ -13,11 +13,18 @@ once all of these hold:
   amcl_pose's row-major 6 x 6 covariance) are all below their thresholds
   (seed: 0.007 for each). z, roll and pitch do not exist for a ground robot
   and the off-diagonal terms say nothing about how sure amcl is;
-- beyond the seed: the estimate has moved ``confirm_distance`` metres with
-  every estimate on the way passing the two tests above and its scan
-  fitting the map there (a share of at least ``min_agreement``, see
+- beyond the seed: the estimate has come ``confirm_distance`` metres
+  (straight line) from where it was first sure, or ``confirm_path``
+  metres along its way, with the scan of every estimate on the way fitting
+  the map there (a share of at least ``min_agreement``, see
   token_inspector.scan_agreement). A tight cloud in a look-alike place
-  fits its first scans, but not those a few metres on. Both 0 give the
+  fits its first scans, but not those a few metres on. The path alone is
+  not enough: a wall follower circling a small island (lab: 1.3 m by
+  0.3 m) goes round a loop that a look-alike loop elsewhere fits for a
+  metre or two; the straight line alone never passes there. On the way
+  amcl may be unsure for a moment (the yaw variance passes 0.007 in a
+  U-turn): such estimates do not end the stretch; a scan that does not
+  fit, or an estimate that jumps, does. confirm_distance 0 gives the
   seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
@@ -32,6 +39,10 @@ from token_detector.wall_following import FindWall, FollowWall, TurnTowardsWall
 
 # Index of the x, y and yaw variances in a row-major 6 x 6 covariance.
 COVARIANCE_X, COVARIANCE_Y, COVARIANCE_YAW = 0, 7, 35
+# m between two estimates of a confirming stretch beyond which the cloud, not the robot,
+# moved: amcl updates every 0.2 m or so (turtlebot3's update_min_d) and a recovery or a
+# re-converged cloud moves the mean farther.
+MAX_STEP = 0.5
 
 Estimate = namedtuple("Estimate", "stamp x y yaw var_x var_y var_yaw")
 Estimate.__doc__ = """One amcl_pose: stamp (s), pose in the map frame, variances of x, y (m^2), yaw (rad^2)."""
@@ -51,25 +62,28 @@ class LocalizationGate(object):
     min_time: s after start() before any estimate may pass.
     max_var_x, max_var_y, max_var_yaw: variance thresholds (seed: 0.007 each).
     min_agreement: share of each confirming estimate's scan that must fit the map.
-    confirm_distance: m the estimate must move while confirming.
+    confirm_distance, confirm_path: m the estimate must come in a straight
+    line, or along its way, while confirming.
     """
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
-                 min_agreement=0.9, confirm_distance=1.5):
+                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
             raise ValueError("variance thresholds must be positive")
         if not 0.0 <= min_agreement <= 1.0:
             raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
-        if confirm_distance < 0.0:
-            raise ValueError("confirm_distance must not be negative, got %r" % confirm_distance)
+        if min(confirm_distance, confirm_path) < 0.0:
+            raise ValueError("confirm distances must not be negative, got %r and %r"
+                             % (confirm_distance, confirm_path))
         self.min_time = float(min_time)
         self.max_var = (float(max_var_x), float(max_var_y), float(max_var_yaw))
         self.min_agreement = float(min_agreement)
         self.confirm_distance = float(confirm_distance)
+        self.confirm_path = float(confirm_path)
         self.started = None
-        self.confirming = None  # (latest Estimate, m moved) of the current confirming stretch
+        self.confirming = None  # (first Estimate, latest Estimate, m along) of the confirming stretch
         self.localized = None   # the Estimate that passed the gate
 
     def start(self, now):
@@ -92,24 +106,31 @@ class LocalizationGate(object):
     def update(self, estimate, agreement=None):
         """Take one estimate and the share of its scan on the map's walls there.
 
-        True once the robot counts as localized (it stays so). An estimate
-        that fails a test ends the confirming stretch; the next good one
-        starts a new one.
+        True once the robot counts as localized (it stays so).
         """
         if self.localized is not None:
             return True
         if self.started is None or estimate.stamp <= self.started:
             return False
-        if (estimate.stamp - self.started < self.min_time or not self.confident(estimate)
-                or not self.fits(agreement)):
+        if estimate.stamp - self.started < self.min_time:
+            return False
+        if not self.fits(agreement):
             self.confirming = None
             return False
-        moved = 0.0
         if self.confirming is not None:
-            previous, moved = self.confirming
-            moved += math.hypot(estimate.x - previous.x, estimate.y - previous.y)
-        self.confirming = (estimate, moved)
-        if moved >= self.confirm_distance:
+            first, latest, along = self.confirming
+            step = math.hypot(estimate.x - latest.x, estimate.y - latest.y)
+            if step > MAX_STEP:
+                self.confirming = None   # the cloud jumped
+        if not self.confident(estimate):
+            return False                 # unsure for a moment: ends nothing
+        if self.confirming is None:
+            first, along = estimate, 0.0
+        else:
+            along += step
+        self.confirming = (first, estimate, along)
+        straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
+        if straight >= self.confirm_distance or along >= self.confirm_path:
             self.localized = estimate
         return self.localized is not None
 

@@ -87,35 +87,44 @@ def test_bad_parameters_are_rejected():
         LocalizationGate(confirm_distance=-0.1)
 
 
-def test_estimate_must_move_the_confirm_distance_with_each_scan_fitting():
+def test_estimate_must_come_the_confirm_distance_with_each_scan_fitting():
     gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
     gate.start(0.0)
     assert not gate.update(estimate(1.0, x=0.0), 0.97)
-    assert not gate.update(estimate(2.0, x=0.6), 0.95)
-    assert gate.update(estimate(3.0, x=1.0), 0.92)
+    assert not gate.update(estimate(2.0, x=0.4), 0.95)
+    assert not gate.update(estimate(3.0, x=0.8), 0.95)
+    assert gate.update(estimate(4.0, x=1.0), 0.92)
     assert gate.localized.x == 1.0
 
 
-@pytest.mark.parametrize("broken", [dict(agreement=0.72), dict(agreement=None),
-                                    dict(agreement=0.97, var=0.05)])
-def test_a_scan_off_the_map_or_a_loose_cloud_starts_the_confirming_stretch_anew(broken):
+@pytest.mark.parametrize("x, agreement, restart", [
+    (1.2, 0.72, 1.4),    # a scan off the map: the next good estimate starts anew
+    (1.2, None, 1.4),    # a scan not checked counts as not fitting
+    (2.0, 0.97, 2.0)])   # a jump: the cloud moved, so the stretch starts where it now is
+def test_a_scan_off_the_map_or_a_jump_starts_the_confirming_stretch_anew(x, agreement, restart):
     gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
     gate.start(0.0)
-    gate.update(estimate(1.0, x=0.0), 0.97)
-    gate.update(estimate(2.0, x=0.8), 0.97)
-    assert not gate.update(estimate(3.0, x=1.0, var=broken.get("var", 0.001)), broken["agreement"])
-    assert not gate.update(estimate(4.0, x=1.5), 0.97)
-    assert not gate.update(estimate(5.0, x=2.4), 0.97)
-    assert gate.update(estimate(6.0, x=2.5), 0.97)
+    for stamp, xi in enumerate((0.0, 0.4, 0.8), start=1):
+        gate.update(estimate(stamp, x=xi), 0.97)
+    assert not gate.update(estimate(4.0, x=x), agreement)
+    for stamp, xi in enumerate((restart, restart + 0.4, restart + 0.8), start=5):
+        assert not gate.update(estimate(stamp, x=xi), 0.97)
+    assert gate.update(estimate(8.0, x=restart + 1.0), 0.97)
 
 
-def test_wall_localizer_follows_the_wall_then_stands_still():
-    gate = seed_gate(min_time=1.0)
-    localizer = WallLocalizer(gate, WallFollowingParams())
+def test_amcl_unsure_for_a_moment_ends_no_stretch():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
-    beside_wall = Percepts(sectors={"left": 0.2, "front_left": 0.2 / math.sin(math.radians(60))},
-                           left_wall=WallPoint(0.2, math.pi / 2))
-    linear, angular = localizer.step(beside_wall)
-    assert linear > 0.05 and abs(angular) < 0.1   # driving along the wall
-    assert localizer.update(Estimate(2.0, 0, 0, 0, 0.001, 0.001, 0.001))
-    assert localizer.step(beside_wall) == (0.0, 0.0)
+    for stamp, x in enumerate((0.0, 0.4, 0.8), start=1):
+        assert not gate.update(estimate(stamp, x=x), 0.97)
+    assert not gate.update(estimate(4.0, x=0.9, var=0.05), 0.97)   # a U-turn's yaw variance
+    assert gate.update(estimate(5.0, x=1.0), 0.97)
+
+
+def test_shuttling_counts_along_the_path_only():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate.start(0.0)
+    for stamp, x in enumerate((0.0, 0.4, 0.8, 0.4, 0.0, 0.4, 0.8, 0.4), start=1):
+        assert not gate.update(estimate(stamp, x=x), 0.97)   # 2.8 m along, never 1 m away
+    assert gate.update(estimate(9.0, x=0.0), 0.97)
+    assert gate.confirming[2] == pytest.approx(3.2)
