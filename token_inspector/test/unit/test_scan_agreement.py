@@ -77,3 +77,12 @@ def test_from_message_reads_the_grid_and_its_origin():
 def test_tolerance_must_be_positive():
     with pytest.raises(ValueError):
         ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
+
+
+def test_a_grid_whose_data_does_not_fit_its_size_is_rejected():
+    grid = OccupancyGrid()
+    grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
+    grid.info.origin.orientation.w = 1.0
+    grid.data = [0] * 100
+    with pytest.raises(ValueError):
+        ScanAgreement.from_message(grid)
