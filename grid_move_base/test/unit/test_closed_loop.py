@@ -38,9 +38,9 @@ def test_lab_world_goals(lab):
 
 def test_a_wall_the_map_lost_is_driven_round_now_and_planned_round_later(lab):
     # Phase 1's lab map once lost 50 cm of the wall at y = 0.6 above the bottom corridor
-    # (beams that only grazed it cleared it); here 70 cm of it are cut out. The plan through the gap fails on the
-    # real wall; the robot must find the way round (10.9 m), and later goals must not try
-    # the gap again.
+    # (beams that only grazed it cleared it); here 70 cm of it are cut out. The plan through
+    # the gap fails on the real wall; the robot must find the way round (10.9 m), and later
+    # goals must not try the gap again.
     world, data, origin = lab
     holed = data.copy()
     rows = slice(int((0.5 - origin[1]) / 0.05), int((0.7 - origin[1]) / 0.05) + 1)

@@ -20,9 +20,9 @@ import math
 import numpy as np
 from scipy import ndimage
 
-from current_pos.planar import yaw_from_quaternion
 from grid_move_base.costmap import costmap_from_occupancy, obstacle_cells
 from grid_move_base.geodesic import costmap_free_space, geodesic_distances
+from map_files.map_msgs import occupancy_map_from_msg
 
 # Farthest a point may be moved to reach free space (m): a robot localized
 # against a wall or a token near one, but not a point deep inside a wall.
@@ -67,11 +67,8 @@ class GeodesicMap(object):
     @classmethod
     def from_message(cls, msg, inscribed_radius=0.105, snap_radius=SNAP_RADIUS):
         """The GeodesicMap of a nav_msgs/OccupancyGrid message."""
-        info = msg.info
-        q = info.origin.orientation
-        origin = (info.origin.position.x, info.origin.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
-        grid = np.asarray(msg.data, dtype=np.int8).reshape(info.height, info.width)
-        return cls(grid, info.resolution, origin, inscribed_radius, snap_radius)
+        grid = occupancy_map_from_msg(msg)
+        return cls(grid.data, grid.resolution, grid.origin, inscribed_radius, snap_radius)
 
     def approach_point(self, x, y):
         """Where the robot's centre should go to stand on (x, y): the point itself when it can

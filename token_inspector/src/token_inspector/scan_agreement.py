@@ -18,8 +18,7 @@ so that a wall 30 cm off counts as a miss.
 
 import numpy as np
 
-from current_pos.planar import yaw_from_quaternion
-from particle_localization.likelihood_field import LikelihoodField
+from particle_localization.likelihood_field import LikelihoodField, usable_beams
 from particle_localization.particle_filter import classify_cells
 
 
@@ -39,15 +38,10 @@ class ScanAgreement(object):
         self.on_wall = np.append(self.field.distance.ravel() <= tolerance, False)
 
     @classmethod
-    def from_message(cls, grid, tolerance=0.05):
-        """From a nav_msgs/OccupancyGrid."""
-        info = grid.info
-        data = np.asarray(grid.data, dtype=np.int16).reshape(info.height, info.width)
-        occupied, _ = classify_cells(data)
-        q = info.origin.orientation
-        yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
-        return cls(occupied, info.resolution, (info.origin.position.x, info.origin.position.y, yaw),
-                   tolerance)
+    def from_map(cls, grid, tolerance=0.05):
+        """From a map_io.OccupancyMap (map_msgs.occupancy_map_from_msg of a map message)."""
+        occupied, _ = classify_cells(grid.data)
+        return cls(occupied, grid.resolution, grid.origin, tolerance)
 
     def fraction(self, sensor_pose, ranges, angles, range_min, range_max):
         """Share (0..1) of the beams with a return that end on a wall; None if none returned.
@@ -56,14 +50,11 @@ class ScanAgreement(object):
         the sensor's frame. Readings outside [range_min, range_max), NaN and
         inf carry no wall and are left out.
         """
-        ranges = np.asarray(ranges, dtype=float)
-        angles = np.asarray(angles, dtype=float)
-        with np.errstate(invalid="ignore"):
-            returned = np.isfinite(ranges) & (ranges >= max(range_min, 1e-6)) & (ranges < range_max)
-        if not returned.any():
+        ranges, angles = usable_beams(ranges, angles, range_min, range_max, max_beams=0)
+        if len(ranges) == 0:
             return None
         x, y, yaw = sensor_pose
-        theta = yaw + angles[returned]
-        xs = x + ranges[returned] * np.cos(theta)
-        ys = y + ranges[returned] * np.sin(theta)
+        theta = yaw + angles
+        xs = x + ranges * np.cos(theta)
+        ys = y + ranges * np.sin(theta)
         return float(np.mean(self.on_wall[self.field.cell_indices(xs, ys)]))

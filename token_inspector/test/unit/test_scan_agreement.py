@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from nav_msgs.msg import OccupancyGrid
 
+from map_files.map_msgs import occupancy_map_from_msg
 from token_inspector.scan_agreement import ScanAgreement
 
 RESOLUTION = 0.05
@@ -63,15 +64,15 @@ def test_end_points_off_the_map_do_not_fit():
     assert 0.0 < share < 1.0
 
 
-def test_from_message_reads_the_grid_and_its_origin():
+def test_from_map_reads_the_map_message_and_its_origin():
     grid = OccupancyGrid()
     grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
     grid.info.origin.position.x, grid.info.origin.position.y = -1.0, -0.5
     grid.info.origin.orientation.w = 1.0
     grid.data = corridor().ravel().tolist()
     ranges, angles = scan_from(0.3, 0.1)
-    assert ScanAgreement.from_message(grid).fraction((0.3, 0.1, 0.0), ranges, angles,
-                                                     0.12, 3.5) == 1.0
+    assert ScanAgreement.from_map(occupancy_map_from_msg(grid)).fraction(
+        (0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) == 1.0
 
 
 def test_tolerance_must_be_positive():
@@ -79,10 +80,11 @@ def test_tolerance_must_be_positive():
         ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
 
 
-def test_a_grid_whose_data_does_not_fit_its_size_is_rejected():
+def test_a_map_message_whose_data_does_not_fit_its_size_is_rejected():
+    # What the inspector's on_map reports as an unreadable map.
     grid = OccupancyGrid()
     grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
     grid.info.origin.orientation.w = 1.0
     grid.data = [0] * 100
     with pytest.raises(ValueError):
-        ScanAgreement.from_message(grid)
+        occupancy_map_from_msg(grid)
