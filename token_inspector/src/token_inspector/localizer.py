@@ -24,8 +24,18 @@ once all of these hold:
   metre or two; the straight line alone never passes there. On the way
   amcl may be unsure for a moment (the yaw variance passes 0.007 in a
   U-turn): such estimates do not end the stretch; a scan that does not
-  fit, or an estimate that jumps, does. confirm_distance 0 gives the
-  seed's gate.
+  fit, or an estimate that jumps, does;
+- beyond the seed: the estimate that passes is as sure as the inspector
+  needs to be (until one is, the stretch goes on): its x and y variances
+  below ``max_passing_var``
+  (0.0025 m^2, a standard deviation of 5 cm, the precision asked of phase
+  2); the seed's 0.007 is 8.4 cm. In 134 simulated runs of the gate
+  without it (05b5980), 15 passed with a larger x or y variance: 2 of
+  them more than 5 cm off (5.8 and 7.5 cm); of the other 119, 2 (5.3 and
+  5.4 cm), and they were 1.3 cm off on average.
+
+min_agreement 0, confirm_distance 0 and max_passing_var equal to the
+variance thresholds give the seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
@@ -64,13 +74,15 @@ class LocalizationGate(object):
     min_agreement: share of each confirming estimate's scan that must fit the map.
     confirm_distance, confirm_path: m the estimate must come in a straight
     line, or along its way, while confirming.
+    max_passing_var: m^2, x and y variances of the estimate that passes.
     """
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
-                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0):
+                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0,
+                 max_passing_var=0.0025):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
-        if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
+        if min(max_var_x, max_var_y, max_var_yaw, max_passing_var) <= 0.0:
             raise ValueError("variance thresholds must be positive")
         if not 0.0 <= min_agreement <= 1.0:
             raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
@@ -82,6 +94,7 @@ class LocalizationGate(object):
         self.min_agreement = float(min_agreement)
         self.confirm_distance = float(confirm_distance)
         self.confirm_path = float(confirm_path)
+        self.max_passing_var = float(max_passing_var)
         self.started = None
         self.confirming = None  # (first Estimate, latest Estimate, m along) of the confirming stretch
         self.localized = None   # the Estimate that passed the gate
@@ -96,6 +109,10 @@ class LocalizationGate(object):
         """Are all three variances of estimate below their thresholds?"""
         variances = (estimate.var_x, estimate.var_y, estimate.var_yaw)
         return all(var < limit for var, limit in zip(variances, self.max_var))
+
+    def precise(self, estimate):
+        """Is estimate sure enough of its position to pass?"""
+        return max(estimate.var_x, estimate.var_y) < self.max_passing_var
 
     def fits(self, agreement):
         """Does a scan with this share of beams on the map's walls fit? (None: not measured.)"""
@@ -130,7 +147,7 @@ class LocalizationGate(object):
             along += step
         self.confirming = (first, estimate, along)
         straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
-        if straight >= self.confirm_distance or along >= self.confirm_path:
+        if (straight >= self.confirm_distance or along >= self.confirm_path) and self.precise(estimate):
             self.localized = estimate
         return self.localized is not None
 
