@@ -19,7 +19,7 @@ min_scan_agreement: 0.9       # share of the scan's beams ending within the tole
 scan_agreement_tolerance: 0.05  # m from a beam's end point to the map's nearest wall face
 confirm_distance: 1.2         # m, straight line from the first sure estimate
 confirm_path: 3.0             # m along the estimates (the lab's smallest island loop is 3.3 m)
-max_passing_var: 0.0025       # m^2, x and y variances of the estimate that passes (5 cm deviation)
+max_passing_var: 0.0015       # m^2, x and y variances of the estimate that passes (3.9 cm deviation)
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 

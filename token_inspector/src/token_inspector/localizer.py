@@ -25,14 +25,17 @@ once all of these hold:
   amcl may be unsure for a moment (the yaw variance passes 0.007 in a
   U-turn): such estimates do not end the stretch; a scan that does not
   fit, or an estimate that jumps, does;
-- beyond the seed: the estimate that passes is as sure as the inspector
-  needs to be (until one is, the stretch goes on): its x and y variances
-  below ``max_passing_var``
-  (0.0025 m^2, a standard deviation of 5 cm, the precision asked of phase
-  2); the seed's 0.007 is 8.4 cm. In 134 simulated runs of the gate
-  without it (05b5980), 15 passed with a larger x or y variance: 2 of
-  them more than 5 cm off (5.8 and 7.5 cm); of the other 119, 2 (5.3 and
-  5.4 cm), and they were 1.3 cm off on average.
+- beyond the seed: the estimate that passes is surer of its position
+  (until one is, the stretch goes on): its x and y variances below
+  ``max_passing_var``, 0.0015 m^2, a standard deviation of 3.9 cm; the
+  seed's 0.007 is 8.4 cm, and phase 2 asks for 5 cm. In a long corridor
+  the scans pin the robot across it but hardly along it, and amcl's
+  cloud says so: on phase 1's random:0 map five estimates passed in one
+  corridor (y = 2.96) with an x variance of 0.0021-0.0025, 3-6 cm off the
+  map along it, three more than 5 cm off the truth. Over 194 simulated runs (05b5980 and 3aaa4ec), every one of the 10
+  that passed more than 5 cm from the truth had an x or y variance of
+  0.0015 or more; so had 144 of the other 184, which now drive on until
+  the cloud tightens.
 
 min_agreement 0, confirm_distance 0 and max_passing_var equal to the
 variance thresholds give the seed's gate.
@@ -79,7 +82,7 @@ class LocalizationGate(object):
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
                  min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0,
-                 max_passing_var=0.0025):
+                 max_passing_var=0.0015):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw, max_passing_var) <= 0.0:
