@@ -11,15 +11,11 @@ max_var_yaw: 0.007            # (seed) rad^2, covariance[35]
 # must also come confirm_distance (straight line) from where it was first sure, or
 # confirm_path along its way (circling an island), each scan on the way fitting the map there
 # (token_inspector.scan_agreement). Measured on recorded lab runs: 0.8 m straight, or 1.5 m
-# along, passed a look-alike place 1.1 m off. The estimate that passes must be surer than
-# max_var_x and max_var_y ask: simulated runs that passed above max_passing_var were more often
-# over 5 cm off (token_inspector.localizer). min_scan_agreement 0, confirm_distance 0 and
-# max_passing_var 0.007: the seed's gate.
+# along, passed a look-alike place 1.1 m off. confirm_distance 0: the seed's gate.
 min_scan_agreement: 0.9       # share of the scan's beams ending within the tolerance of a wall
 scan_agreement_tolerance: 0.05  # m from a beam's end point to the map's nearest wall face
 confirm_distance: 1.2         # m, straight line from the first sure estimate
 confirm_path: 3.0             # m along the estimates (the lab's smallest island loop is 3.3 m)
-max_passing_var: 0.0015       # m^2, x and y variances of the estimate that passes (3.9 cm deviation)
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 

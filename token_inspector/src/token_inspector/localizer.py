@@ -24,21 +24,8 @@ once all of these hold:
   metre or two; the straight line alone never passes there. On the way
   amcl may be unsure for a moment (the yaw variance passes 0.007 in a
   U-turn): such estimates do not end the stretch; a scan that does not
-  fit, or an estimate that jumps, does;
-- beyond the seed: the estimate that passes is surer of its position
-  (until one is, the stretch goes on): its x and y variances below
-  ``max_passing_var``, 0.0015 m^2, a standard deviation of 3.9 cm; the
-  seed's 0.007 is 8.4 cm, and phase 2 asks for 5 cm. In a long corridor
-  the scans pin the robot across it but hardly along it, and amcl's
-  cloud says so: on phase 1's random:0 map five estimates passed in one
-  corridor (y = 2.96) with an x variance of 0.0021-0.0025, 3-6 cm off the
-  map along it, three more than 5 cm off the truth. Over 194 simulated runs (05b5980 and 3aaa4ec), every one of the 10
-  that passed more than 5 cm from the truth had an x or y variance of
-  0.0015 or more; so had 144 of the other 184, which now drive on until
-  the cloud tightens.
-
-min_agreement 0, confirm_distance 0 and max_passing_var equal to the
-variance thresholds give the seed's gate.
+  fit, or an estimate that jumps, does. confirm_distance 0 gives the
+  seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
@@ -77,15 +64,13 @@ class LocalizationGate(object):
     min_agreement: share of each confirming estimate's scan that must fit the map.
     confirm_distance, confirm_path: m the estimate must come in a straight
     line, or along its way, while confirming.
-    max_passing_var: m^2, x and y variances of the estimate that passes.
     """
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
-                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0,
-                 max_passing_var=0.0015):
+                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
-        if min(max_var_x, max_var_y, max_var_yaw, max_passing_var) <= 0.0:
+        if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
             raise ValueError("variance thresholds must be positive")
         if not 0.0 <= min_agreement <= 1.0:
             raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
@@ -97,7 +82,6 @@ class LocalizationGate(object):
         self.min_agreement = float(min_agreement)
         self.confirm_distance = float(confirm_distance)
         self.confirm_path = float(confirm_path)
-        self.max_passing_var = float(max_passing_var)
         self.started = None
         self.confirming = None  # (first Estimate, latest Estimate, m along) of the confirming stretch
         self.localized = None   # the Estimate that passed the gate
@@ -112,10 +96,6 @@ class LocalizationGate(object):
         """Are all three variances of estimate below their thresholds?"""
         variances = (estimate.var_x, estimate.var_y, estimate.var_yaw)
         return all(var < limit for var, limit in zip(variances, self.max_var))
-
-    def precise(self, estimate):
-        """Is estimate sure enough of its position to pass?"""
-        return max(estimate.var_x, estimate.var_y) < self.max_passing_var
 
     def fits(self, agreement):
         """Does a scan with this share of beams on the map's walls fit? (None: not measured.)"""
@@ -150,7 +130,7 @@ class LocalizationGate(object):
             along += step
         self.confirming = (first, estimate, along)
         straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
-        if (straight >= self.confirm_distance or along >= self.confirm_path) and self.precise(estimate):
+        if straight >= self.confirm_distance or along >= self.confirm_path:
             self.localized = estimate
         return self.localized is not None
 

@@ -22,8 +22,7 @@ def estimate(stamp, var=0.001, x=1.0):
 
 def seed_gate(**params):
     """The seed's gate: variances and time only."""
-    return LocalizationGate(min_agreement=0.0, confirm_distance=0.0, max_passing_var=0.007,
-                            **params)
+    return LocalizationGate(min_agreement=0.0, confirm_distance=0.0, **params)
 
 
 def test_covariance_diagonal_is_read_from_row_major_entries():
@@ -86,8 +85,6 @@ def test_bad_parameters_are_rejected():
         LocalizationGate(min_agreement=1.5)
     with pytest.raises(ValueError):
         LocalizationGate(confirm_distance=-0.1)
-    with pytest.raises(ValueError):
-        LocalizationGate(max_passing_var=0.0)
 
 
 def test_estimate_must_come_the_confirm_distance_with_each_scan_fitting():
@@ -122,18 +119,6 @@ def test_amcl_unsure_for_a_moment_ends_no_stretch():
         assert not gate.update(estimate(stamp, x=x), 0.97)
     assert not gate.update(estimate(4.0, x=0.9, var=0.05), 0.97)   # a U-turn's yaw variance
     assert gate.update(estimate(5.0, x=1.0), 0.97)
-
-
-def test_the_passing_estimate_must_be_sure_of_its_position():
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0,
-                            max_passing_var=0.0025)
-    gate.start(0.0)
-    for stamp, x in enumerate((0.0, 0.4, 0.8), start=1):
-        assert not gate.update(estimate(stamp, x=x), 0.97)
-    assert not gate.update(estimate(4.0, x=1.0, var=0.004), 0.97)   # confident, not precise
-    assert gate.confirming[1].stamp == 4.0                           # and the stretch goes on
-    assert gate.update(estimate(5.0, x=1.2, var=0.002), 0.97)
-    assert gate.localized.stamp == 5.0
 
 
 def test_shuttling_counts_along_the_path_only():
