@@ -29,3 +29,12 @@ def test_row_zero_is_the_row_at_the_origin():
     msg = msg_from_occupancy_map(OccupancyMap(data, 0.5, (1.0, 2.0, math.pi / 2)), 'map', rospy.Time(0))
     assert list(msg.data) == [0, 0, 100, 0, 0, 0]
     assert occupancy_map_from_msg(msg).origin == pytest.approx((1.0, 2.0, math.pi / 2))
+
+
+def test_a_message_whose_data_does_not_fit_its_size_is_rejected():
+    # A ValueError is what the inspector's on_map reports as an unreadable map.
+    msg = msg_from_occupancy_map(OccupancyMap(np.zeros((20, 60), dtype=np.int8), 0.05,
+                                              (0.0, 0.0, 0.0)), 'map', rospy.Time(0))
+    msg.data = [0] * 100
+    with pytest.raises(ValueError):
+        occupancy_map_from_msg(msg)

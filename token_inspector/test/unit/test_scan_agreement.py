@@ -79,12 +79,3 @@ def test_tolerance_must_be_positive():
     with pytest.raises(ValueError):
         ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
 
-
-def test_a_map_message_whose_data_does_not_fit_its_size_is_rejected():
-    # What the inspector's on_map reports as an unreadable map.
-    grid = OccupancyGrid()
-    grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
-    grid.info.origin.orientation.w = 1.0
-    grid.data = [0] * 100
-    with pytest.raises(ValueError):
-        occupancy_map_from_msg(grid)
