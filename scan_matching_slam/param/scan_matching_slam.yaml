@@ -13,3 +13,6 @@ ymax: 10.0
 linearUpdate: 0.05         # m of travel before the next scan is processed
 angularUpdate: 0.05        # rad of rotation before the next scan is processed
 transform_publish_period: 0.05   # s between map -> odom broadcasts
+# Not in gmapping: the labyrinth's walls run along two perpendicular directions,
+# so every scan measures the heading modulo a quarter turn (slam.py, wall_heading.py).
+orthogonal_walls: true

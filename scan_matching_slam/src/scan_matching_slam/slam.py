@@ -11,6 +11,11 @@ Cartographer's local SLAM without loop closure):
    the prediction;
 3. update: integrate the scan into the log-odds grid from the corrected pose.
 
+With ``orthogonal_walls``, step 1 also takes the heading the scan's walls
+measure (wall_heading): labyrinth walls meet at right angles, so the
+heading modulo a quarter turn is observed absolutely and the map cannot
+slowly turn as it grows.
+
 Like gmapping, a scan is only processed after the robot moved linear_update
 metres or turned angular_update radians, so a standing robot does not keep
 reinforcing its own errors. As in gmapping, map -> odom starts as the
@@ -33,6 +38,7 @@ import numpy as np
 from current_pos.planar import compose, inverse, normalize_angle
 from scan_matching_slam.occupancy_grid import LogOddsGrid
 from scan_matching_slam.scan_matcher import NormalDistributionMap, ScanMatcher, transform_points
+from scan_matching_slam.wall_heading import wall_direction, wrap_quarter
 
 # gmapping's parameter names; values tuned for the LDS-01 on a Burger.
 DEFAULTS = {
@@ -63,7 +69,18 @@ DEFAULTS = {
     # are far from independent; inflating each beam's sigma by this factor
     # keeps one scan from overruling odometry on the strength of its count.
     'beam_sigma_factor': 1.5,
+    # Not in gmapping: the labyrinth's walls all run along two perpendicular
+    # directions (lattice pieces), so each scan measures the heading modulo a
+    # quarter turn and the map stays straight (see wall_heading). 0 turns it
+    # off, for rooms built otherwise.
+    'orthogonal_walls': 1.0,
 }
+
+
+# Scans whose view of the walls settles their direction in the map frame.
+WALL_DIRECTION_SCANS = 10
+# Odometry motion (m, rad) since the last processed scan below which the robot stands still.
+STANDING_STILL = (0.002, 0.002)
 
 
 def range_sigma(ranges):
@@ -96,6 +113,8 @@ class ScanMatchingSlam(object):
         self.last_odom = None       # odometry pose at the last processed scan
         self.processed_scans = 0
         self.last_inlier_fraction = 0.0
+        self.wall_direction = None  # rad modulo a quarter turn, in the map frame, once settled
+        self.wall_votes = np.zeros(3)  # scans, precision-weighted cos and sin of 4 x direction
 
     def scan_points(self, ranges, angle_min, angle_increment, range_min):
         """Base-frame end points of usable hits, and of beams cut at maxUrange."""
@@ -124,6 +143,40 @@ class ScanMatchingSlam(object):
         sigma_yaw = p['odom_sigma_yaw'] + p['odom_sigma_yaw_scale'] * (abs(step[2]) + travel)
         return np.diag([sigma_xy ** -2, sigma_xy ** -2, sigma_yaw ** -2])
 
+    def wall_heading_prior(self, measured, predicted, information):
+        """The odometry prior (predicted pose, information) with the heading the walls measure.
+
+        measured: (phi, sigma), the walls' direction in the base frame
+        (wall_heading.wall_direction).
+        """
+        phi, sigma = measured
+        heading = predicted[2] + wrap_quarter(self.wall_direction - phi - predicted[2])
+        odometry_weight, wall_weight = information[2, 2], sigma ** -2
+        yaw = (odometry_weight * predicted[2] + wall_weight * heading) / (odometry_weight + wall_weight)
+        information = information.copy()
+        information[2, 2] += wall_weight
+        return (predicted[0], predicted[1], yaw), information
+
+    def scan_wall_direction(self, hits):
+        """wall_heading.wall_direction of base-frame end points."""
+        beams = hits - np.asarray(self.sensor_offset[:2])
+        return wall_direction(hits, range_sigma(np.hypot(beams[:, 0], beams[:, 1])), self.sensor_offset[:2])
+
+    def vote_wall_direction(self, measured, yaw):
+        """Add one scan's view of the walls' direction in the map frame, seen from heading yaw.
+
+        The first WALL_DIRECTION_SCANS scans with walls settle it (their
+        mean, modulo a quarter turn, weighed by precision): one scan alone
+        errs by a few milliradians, which would turn the whole map. Scans
+        taken standing still at the start pose vote with its exact heading;
+        once the robot moves, with the corrected one.
+        """
+        phi, sigma = measured
+        folded, weight = 4.0 * (yaw + phi), sigma ** -2
+        self.wall_votes += (1.0, weight * math.cos(folded), weight * math.sin(folded))
+        if self.wall_votes[0] >= WALL_DIRECTION_SCANS:
+            self.wall_direction = wrap_quarter(0.25 * math.atan2(self.wall_votes[2], self.wall_votes[1]))
+
     def local_map(self, pose):
         """Normal distributions map around pose, as far as a scan can reach."""
         p = self.params
@@ -149,20 +202,33 @@ class ScanMatchingSlam(object):
             step = compose(inverse(self.last_odom), odom_pose)
             if (math.hypot(step[0], step[1]) < self.params['linearUpdate']
                     and abs(step[2]) < self.params['angularUpdate']):
+                if self.wall_direction is None and self.params['orthogonal_walls'] and (
+                        math.hypot(step[0], step[1]) < STANDING_STILL[0] and abs(step[2]) < STANDING_STILL[1]):
+                    # Standing still, the robot's heading is known: its scans each add a view.
+                    hits, _ = self.scan_points(ranges, angle_min, angle_increment, range_min)
+                    walls = self.scan_wall_direction(hits)
+                    if walls is not None:
+                        self.vote_wall_direction(walls, normalize_angle(self.pose[2] + step[2]))
                 return False
             predicted = compose(self.pose, step)
         hits, free_ends = self.scan_points(ranges, angle_min, angle_increment, range_min)
         # Beam directions and lengths, from the sensor in the base frame.
         beam_x, beam_y = hits[:, 0] - self.sensor_offset[0], hits[:, 1] - self.sensor_offset[1]
         sigmas = range_sigma(np.hypot(beam_x, beam_y))
+        information = self.odometry_information(step)
+        walls = self.scan_wall_direction(hits) if self.params['orthogonal_walls'] else None
+        if walls is not None and self.wall_direction is not None:
+            predicted, information = self.wall_heading_prior(walls, predicted, information)
         if self.processed_scans:
             pose, self.last_inlier_fraction = self.matcher.match(
                 self.local_map(predicted), hits, np.arctan2(beam_y, beam_x), sigmas, predicted,
-                self.odometry_information(step))
+                information)
             predicted = (pose[0], pose[1], normalize_angle(pose[2]))
         self.pose = predicted
         self.last_odom = odom_pose
         self.map_to_odom = compose(self.pose, inverse(odom_pose))
+        if walls is not None and self.wall_direction is None:
+            self.vote_wall_direction(walls, self.pose[2])
         sensor = compose(self.pose, self.sensor_offset)
         # Weighing each hit by its range precision lets close looks at a
         # wall, not far glimpses of it, define where the map has it.
