@@ -5,6 +5,9 @@
 # rad/s. The values are the code's defaults; the seed's thresholds are marked (seed).
 
 control_rate: 10.0          # Hz of the behaviour arbitration
+# s to stand still after the first map: the SLAM takes the walls' direction
+# from the scans at the start pose (scan_matching_slam wall_heading).
+settle_time: 2.0
 
 wall_following:
   wall_distance: 0.20       # preferred distance to the left wall (phase 2 uses more)

@@ -110,8 +110,12 @@ class ClosedLoopResult(object):
 
 
 def run_closed_loop(world, waypoints, slam, drift=None, seed=0, dt=1.0 / 30.0,
-                    scan_period=0.2, time_limit=3600.0):
-    """Drive the waypoints with a drifting Robot, feeding every scan to slam."""
+                    scan_period=0.2, time_limit=3600.0, settle_time=2.0):
+    """Drive the waypoints with a drifting Robot, feeding every scan to slam.
+
+    The robot first stands settle_time seconds at the start, as token_detector
+    does (its ~settle_time) so the SLAM sees the walls from a known heading.
+    """
     robot = Robot(world, drift=drift)
     lidar = Lidar(world, seed=seed)
     driver = WaypointDriver(waypoints)
@@ -129,7 +133,7 @@ def run_closed_loop(world, waypoints, slam, drift=None, seed=0, dt=1.0 / 30.0,
             if processed:
                 truth = compose(to_map, robot.pose)
                 errors.append(math.hypot(slam.pose[0] - truth[0], slam.pose[1] - truth[1]))
-        command = driver.command(robot.pose)
+        command = driver.command(robot.pose) if robot.time >= settle_time else (0.0, 0.0)
         if command is None:
             break
         robot.command(*command)
