@@ -18,6 +18,7 @@ import time
 import numpy as np
 from scipy import ndimage
 
+from current_pos.planar import compose, inverse
 from labyrinth_sim.lidar import MOUNT_X, MOUNT_Y, RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
 from labyrinth_sim.world import BURGER_CENTRE_OFFSET, BURGER_RADIUS
@@ -110,12 +111,16 @@ def pose_error(estimate, truth):
 
 
 def run_localization(world, map_data, resolution, origin, start, seed=0, max_time=120.0,
-                     **params):
+                     track_time=0.0, map_in_world=(0.0, 0.0, 0.0), **params):
     """Drive from start with a global initialization until the covariance gate passes.
 
     Returns a dict: converged (bool), success (bool), time (sim s of the
     first gate pass, or max_time), position_error, yaw_error, cpu_per_sim_s
     (filter CPU seconds per simulated second), particles (final count).
+    With track_time > 0 the run goes on that long after the gate passed and
+    tracking_errors holds the position error (m) of every update since.
+    map_in_world: the map frame's pose in the world (a phase 1 map's frame
+    is the world's start pose), to judge the estimate against the truth.
     """
     rng = np.random.RandomState(seed)
     robot = Robot(world, pose=start, drift=OdometryDrift(seed=seed))
@@ -123,27 +128,32 @@ def run_localization(world, map_data, resolution, origin, start, seed=0, max_tim
     follower = WallFollower(side=1 if rng.uniform() < 0.5 else -1)
     pf = ParticleFilter(map_data, resolution, origin, range_max=RANGE_MAX, seed=seed + 2, **params)
     sensor_offset = (MOUNT_X, MOUNT_Y, 0.0)
+    world_to_map = inverse(map_in_world)
     cpu = 0.0
     started = time.process_time()
     pf.global_localization()
     cpu += time.process_time() - started
-    result = {"converged": False, "success": False, "time": max_time}
-    while robot.time < max_time:
+    result = {"converged": False, "success": False, "time": max_time, "tracking_errors": []}
+    while robot.time < (result["time"] + track_time if result["converged"] else max_time):
         scan = lidar.scan(robot.pose)
         started = time.process_time()
         updated = pf.update(robot.odom_pose, scan, lidar.beam_angles, sensor_offset, RANGE_MIN,
                             RANGE_MAX)
         cpu += time.process_time() - started
-        if updated and np.all(np.diag(pf.covariance) < COVARIANCE_GATE):
-            position_error, yaw_error = pose_error(pf.mean, robot.pose)
+        truth = compose(world_to_map, robot.pose)
+        if updated and result["converged"]:
+            result["tracking_errors"].append(pose_error(pf.mean, truth)[0])
+        elif updated and np.all(np.diag(pf.covariance) < COVARIANCE_GATE):
+            position_error, yaw_error = pose_error(pf.mean, truth)
             result.update(converged=True, time=robot.time, position_error=position_error,
                           yaw_error=yaw_error,
                           success=position_error < POSITION_TOLERANCE and yaw_error < YAW_TOLERANCE)
-            break
+            if track_time <= 0.0:
+                break
         robot.command(*follower.command(scan))
         robot.step(SCAN_PERIOD)
     if not result["converged"]:
-        result["position_error"], result["yaw_error"] = pose_error(pf.mean, robot.pose)
+        result["position_error"], result["yaw_error"] = pose_error(pf.mean, compose(world_to_map, robot.pose))
     result["cpu_per_sim_s"] = cpu / max(robot.time, SCAN_PERIOD)
     result["particles"] = len(pf.particles)
     return result

@@ -59,3 +59,16 @@ def test_tracking_from_the_start_pose_with_lidar_dropouts():
     late = np.array(errors[len(errors) // 2:])
     assert np.max(late[:, 0]) < 0.1 and np.max(late[:, 1]) < math.radians(5.0)
     assert np.median(late[:, 0]) < POSITION_TOLERANCE
+
+
+def test_tracking_after_the_gate_is_judged_in_the_maps_frame():
+    world, data, origin = world_and_map("small")
+    start = random_start(world, fitting_region(world), np.random.RandomState(100))
+    tracked = run_localization(world, data, 0.05, origin, start, seed=0, max_time=90.0, track_time=10.0)
+    assert tracked["success"] and len(tracked["tracking_errors"]) > 5
+    assert max(tracked["tracking_errors"]) < POSITION_TOLERANCE
+    # The same map said to lie 0.1 m along x in the world: every estimate is off by that.
+    shifted = run_localization(world, data, 0.05, origin, start, seed=0, max_time=90.0, track_time=10.0,
+                               map_in_world=(0.1, 0.0, 0.0))
+    assert not shifted["success"]
+    assert np.min(shifted["tracking_errors"]) > 0.05
