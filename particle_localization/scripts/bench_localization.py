@@ -35,6 +35,8 @@ from particle_localization.closed_loop import fitting_region, random_start, run_
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHIPPED = os.path.join(HERE, "..", "..", "labyrinth_sim", "worlds")
 LAB_MAPS = os.path.join(HERE, "..", "..", "maps", "lab")
+# m: a gate passed farther than this from the truth chose a look-alike place (corridors are 0.6 m apart).
+RIGHT_PLACE = 0.3
 
 
 def default_worlds():
@@ -86,11 +88,14 @@ def bench_world(path, runs, max_time, track_time=0.0, phase1_out=None):
           "CPU %.3f s per sim s, %.0f s wall" % (
               name, sum(r["success"] for r in results), runs, np.median(times), np.max(times),
               np.mean([r["cpu_per_sim_s"] for r in results]), time.time() - started), flush=True)
-    tracked = np.concatenate([r["tracking_errors"] for r in results if r["success"]] + [[]])
+    # Runs whose gate passed on the right place, however precisely; a look-alike place is
+    # a failure of another kind (counted above).
+    right_place = [r for r in results if r["converged"] and r["position_error"] < RIGHT_PLACE]
+    tracked = np.concatenate([r["tracking_errors"] for r in right_place] + [[]])
     if len(tracked):
-        print("%s: tracking after the gate, %d updates: error median %.3f m, p95 %.3f m, "
+        print("%s: tracking after the gate, %d runs, %d updates: error median %.3f m, p95 %.3f m, "
               "beyond 4 cm %.1f %%, beyond 5 cm %.1f %%" % (
-                  name, len(tracked), np.median(tracked), np.percentile(tracked, 95),
+                  name, len(right_place), len(tracked), np.median(tracked), np.percentile(tracked, 95),
                   100.0 * np.mean(tracked > 0.04), 100.0 * np.mean(tracked > 0.05)), flush=True)
 
 
