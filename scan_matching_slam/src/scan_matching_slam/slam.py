@@ -157,10 +157,10 @@ class ScanMatchingSlam(object):
         information[2, 2] += wall_weight
         return (predicted[0], predicted[1], yaw), information
 
-    def scan_wall_direction(self, hits):
-        """wall_heading.wall_direction of base-frame end points."""
-        beams = hits - np.asarray(self.sensor_offset[:2])
-        return wall_direction(hits, range_sigma(np.hypot(beams[:, 0], beams[:, 1])), self.sensor_offset[:2])
+    def beams(self, hits):
+        """Bearings (rad, base frame) and range noise (m) of the beams to base-frame end points."""
+        beam_x, beam_y = hits[:, 0] - self.sensor_offset[0], hits[:, 1] - self.sensor_offset[1]
+        return np.arctan2(beam_y, beam_x), range_sigma(np.hypot(beam_x, beam_y))
 
     def vote_wall_direction(self, measured, yaw):
         """Add one scan's view of the walls' direction in the map frame, seen from heading yaw.
@@ -206,23 +206,20 @@ class ScanMatchingSlam(object):
                         math.hypot(step[0], step[1]) < STANDING_STILL[0] and abs(step[2]) < STANDING_STILL[1]):
                     # Standing still, the robot's heading is known: its scans each add a view.
                     hits, _ = self.scan_points(ranges, angle_min, angle_increment, range_min)
-                    walls = self.scan_wall_direction(hits)
+                    walls = wall_direction(hits, self.beams(hits)[1], self.sensor_offset[:2])
                     if walls is not None:
                         self.vote_wall_direction(walls, normalize_angle(self.pose[2] + step[2]))
                 return False
             predicted = compose(self.pose, step)
         hits, free_ends = self.scan_points(ranges, angle_min, angle_increment, range_min)
-        # Beam directions and lengths, from the sensor in the base frame.
-        beam_x, beam_y = hits[:, 0] - self.sensor_offset[0], hits[:, 1] - self.sensor_offset[1]
-        sigmas = range_sigma(np.hypot(beam_x, beam_y))
+        bearings, sigmas = self.beams(hits)
         information = self.odometry_information(step)
-        walls = self.scan_wall_direction(hits) if self.params['orthogonal_walls'] else None
+        walls = wall_direction(hits, sigmas, self.sensor_offset[:2]) if self.params['orthogonal_walls'] else None
         if walls is not None and self.wall_direction is not None:
             predicted, information = self.wall_heading_prior(walls, predicted, information)
         if self.processed_scans:
             pose, self.last_inlier_fraction = self.matcher.match(
-                self.local_map(predicted), hits, np.arctan2(beam_y, beam_x), sigmas, predicted,
-                information)
+                self.local_map(predicted), hits, bearings, sigmas, predicted, information)
             predicted = (pose[0], pose[1], normalize_angle(pose[2]))
         self.pose = predicted
         self.last_odom = odom_pose

@@ -9,8 +9,8 @@ map for good: 0.01 rad bends a wall 5 m away by 5 cm. Used as a heading
 measurement, the walls' direction keeps the map straight (a Manhattan-world
 constraint, as in Coughlan and Yuille's "Manhattan world", 1999).
 
-``wall_direction(points)`` estimates the direction phi (rad, in
-[-pi/4, pi/4)) of the walls in the frame of the points:
+``wall_direction(points, sigmas, origin)`` estimates the direction phi (rad,
+in [-pi/4, pi/4)) of the walls in the frame of the points:
 
 1. local directions: a line through each end point and its neighbours (in
    scan order, while consecutive end points lie close together); their
@@ -20,7 +20,9 @@ constraint, as in Coughlan and Yuille's "Manhattan world", 1999).
    along x (nearly constant y) and along y; each wall is a run of points
    whose across-wall coordinate stays within ``wall_width``. The remaining
    small rotation is the least-squares slope of the points along their
-   walls, and its standard deviation follows from the scatter across them.
+   walls, each weighed by its noise across the wall (range noise sigmas
+   along its beam from origin), and its standard deviation follows from
+   the scatter across them.
 
 It returns (phi, sigma) or None when the scan shows too little straight wall.
 """
@@ -39,7 +41,7 @@ MIN_CONCENTRATION = 0.5
 
 def wrap_quarter(angle):
     """angle folded into [-pi/4, pi/4)."""
-    return (angle + 0.25 * math.pi) % QUARTER - 0.25 * math.pi
+    return (angle + 0.5 * QUARTER) % QUARTER - 0.5 * QUARTER
 
 
 def local_directions(points, neighbours, max_gap):
