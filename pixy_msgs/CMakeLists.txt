@@ -3,7 +3,7 @@ project(pixy_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation sensor_msgs std_msgs)
 
-add_message_files(FILES PixyBlock.msg PixyData.msg)
+add_message_files(FILES PixyBlock.msg PixyData.msg Servo.msg)
 generate_messages(DEPENDENCIES sensor_msgs std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime sensor_msgs std_msgs)

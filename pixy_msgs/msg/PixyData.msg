@@ -1,3 +1,3 @@
 # All blocks of one Pixy frame. The real driver sends a zero stamp when blocks is empty.
-Header header
+std_msgs/Header header
 PixyBlock[] blocks

@@ -30,9 +30,9 @@ from sensor_msgs.msg import CompressedImage
 
 from labyrinth_sim.camera_model import IMAGE_HEIGHT, IMAGE_WIDTH, CameraModel
 from labyrinth_sim.pixy import PixyModel, rectangle_corners
+from labyrinth_sim.pixy_message import pixy_message
 from labyrinth_sim.simulation import Simulation
 from labyrinth_sim.world_loaders import load_world
-from pixy_msgs.msg import PixyBlock, PixyData
 
 NAME = "detection_drive"
 CAMERA_TOPIC = "/raspicam_node/image/compressed"
@@ -47,20 +47,6 @@ CORRUPT_AFTER = 1.0   # s: the truncated copy of the frame at this time follows 
 def camera_message(stamp, jpeg):
     msg = CompressedImage(format="jpeg", data=jpeg)
     msg.header.stamp, msg.header.frame_id = stamp, "raspicam"
-    return msg
-
-
-def pixy_message(stamp, blocks):
-    msg = PixyData()
-    # The real driver leaves the header empty when it sees nothing.
-    if blocks:
-        msg.header.stamp, msg.header.frame_id = stamp, "pixy_frame"
-    for index, block in enumerate(blocks):
-        b = PixyBlock(type=PixyBlock.NORMAL_SIGNATURE, signature=block.signature,
-                      angle=block.angle, index=index, age=0)
-        b.roi.x_offset, b.roi.y_offset = block.x, block.y
-        b.roi.width, b.roi.height = block.width, block.height
-        msg.blocks.append(b)
     return msg
 
 
