@@ -22,8 +22,11 @@
   <exec_depend>scan_matching_slam</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
-  <exec_depend>turtlebot3_slam</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <!-- custom_slam.launch: turtlebot3_slam starts gmapping (without depending on it) and turtlebot3_remote.launch. -->
+  <exec_depend>gmapping</exec_depend>
+  <exec_depend>turtlebot3_bringup</exec_depend>
+  <exec_depend>turtlebot3_slam</exec_depend>
   <!-- The unit tests also drive labyrinth_sim's plain-Python robot and sensors. It is not
        declared here: labyrinth_sim depends on this package's camera calibration grid, and
        catkin would see a cycle. -->

@@ -28,11 +28,14 @@
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>token_detector</exec_depend>
-  <!-- custom_navigation.launch stand_ins:=false: the real map_server, amcl and move_base
-       as the robot's remote PC runs them (not installable on plain Debian). -->
+  <exec_depend>visualization_msgs</exec_depend>
+  <!-- custom_navigation.launch: the real map_server, amcl and move_base (with DWA) as turtlebot3_navigation starts them. -->
+  <exec_depend>amcl</exec_depend>
+  <exec_depend>dwa_local_planner</exec_depend>
+  <exec_depend>map_server</exec_depend>
+  <exec_depend>move_base</exec_depend>
   <exec_depend>turtlebot3_bringup</exec_depend>
   <exec_depend>turtlebot3_navigation</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
   <test_depend>labyrinth_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>

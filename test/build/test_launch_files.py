@@ -1,0 +1,81 @@
+"""Every robot and remote-PC launch file resolves with the upstream packages installed.
+
+roslaunch loads each file as the user starts it (includes, $(find), $(env), the xacro
+command that makes the Burger's robot_description) and every node it would start must
+name an executable that exists. Needs the workspace built on the underlay and sourced
+(tools/env.sh). Only what cannot exist on this machine may be missing, listed below.
+"""
+import os
+
+import pytest
+import roslaunch.config
+import roslaunch.core
+import roslib.packages
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+# Node types that cannot be had on Debian 12 / x86, with the reason.
+MISSING_HERE = {
+    ('raspicam_node', 'raspicam_node'): "needs the Raspberry Pi's camera libraries (libraspberrypi, MMAL)",
+    ('rosserial_python', 'serial_node.py'): 'the serial link to the OpenCR board: neither Debian nor '
+                                            'shared/upstream has rosserial',
+}
+
+ROBOT = [('launch/robot_bringup.launch', []), ('token_bringup/launch/camera.launch', [])]
+REMOTE = [
+    ('launch/remote_phase1.launch', ['num_tokens:=3']),
+    ('launch/remote_phase2.launch', []),
+    ('token_detector/launch/custom_slam.launch', []),
+    ('token_detector/launch/token_detector.launch', ['num_tokens:=3']),
+    ('token_detector/launch/image_viewer.launch', []),
+    ('token_inspector/launch/custom_navigation.launch', []),
+    ('token_inspector/launch/find_path.launch', []),
+    ('token_inspector/launch/scheduler.launch', []),
+    ('token_inspector/launch/token_inspector.launch', []),
+    ('current_pos/launch/launch_transformer.launch', []),
+]
+
+
+@pytest.fixture(autouse=True)
+def turtlebot3_environment(monkeypatch):
+    monkeypatch.setenv('TURTLEBOT3_MODEL', 'burger')
+    monkeypatch.setenv('LDS_MODEL', 'LDS-01')
+
+
+def nodes_of(path, args):
+    try:
+        config = roslaunch.config.load_config_default([(os.path.join(ROOT, path), args)], None)
+    except roslaunch.core.RLException as error:
+        pytest.fail('%s does not load: %s' % (path, error))
+    return config.nodes
+
+
+@pytest.mark.parametrize('path, args', ROBOT + REMOTE, ids=[p for p, _ in ROBOT + REMOTE])
+def test_every_node_resolves(path, args):
+    nodes = nodes_of(path, args)
+    assert nodes, '%s starts no node' % path
+    unresolved = ['%s/%s' % (n.package, n.type) for n in nodes
+                  if (n.package, n.type) not in MISSING_HERE and not roslib.packages.find_node(n.package, n.type)]
+    assert not unresolved, '%s: no executable for %s' % (path, ', '.join(unresolved))
+
+
+def test_the_robot_starts_its_drivers():
+    started = {(n.package, n.type) for n in nodes_of(*ROBOT[0])}
+    assert {('hls_lfcd_lds_driver', 'hlds_laser_publisher'), ('pixy_node', 'pixy_node'),
+            ('raspicam_node', 'raspicam_node'), ('rosserial_python', 'serial_node.py')} <= started
+
+
+def test_the_remote_pc_starts_the_real_navigation():
+    phase1 = {(n.package, n.type) for n in nodes_of(*REMOTE[0])}
+    phase2 = {(n.package, n.type) for n in nodes_of(*REMOTE[1])}
+    assert ('gmapping', 'slam_gmapping') in phase1
+    assert {('map_server', 'map_server'), ('amcl', 'amcl'), ('move_base', 'move_base')} <= phase2
+
+
+def test_the_camera_runs_as_the_seed_set_it_up():
+    camera, = [n for n in nodes_of(*ROBOT[1]) if n.type == 'raspicam_node']
+    config = roslaunch.config.load_config_default([os.path.join(ROOT, ROBOT[1][0])], None)
+    params = {k.rsplit('/', 1)[1]: p.value for k, p in config.params.items() if k.startswith('/raspicam_node/')}
+    assert (params['width'], params['height'], params['saturation'], params['awb_mode']) == (410, 308, 70, 'incandescent')
+    assert params['camera_info_url'] == 'package://raspicam_node/camera_info/camerav2_410x308.yaml'
+    assert camera.name == 'raspicam_node'   # images on /raspicam_node/image/compressed
