@@ -4,7 +4,7 @@
   <arg name="num_tokens" doc="Number of tokens in the labyrinth (required, at least 1)"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Show the active behaviour in the console"/>
-  <arg name="output_dir" default="/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
+  <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 1 view"/>
   <arg name="stand_ins" default="false" doc="Use the workspace's SLAM stand-in instead of gmapping"/>
 

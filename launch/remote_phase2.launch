@@ -2,8 +2,8 @@
   <!-- On the remote PC, phase 2 in one launch (the seed's steps 7 to 11): map server, amcl and
        move_base, the pose transformer, pathfinder, scheduler and the inspector. Put the robot
        anywhere in the labyrinth; it localizes, visits every token and prints Finished. -->
-  <arg name="map_file" default="/killerrobot/saved-map.yaml" doc="Map saved by phase 1"/>
-  <arg name="token_file" default="/killerrobot/token_positions.json" doc="Tokens saved by phase 1; the scheduler marks found tokens in it"/>
+  <arg name="map_file" default="$(env HOME)/killerrobot/saved-map.yaml" doc="Map saved by phase 1"/>
+  <arg name="token_file" default="$(env HOME)/killerrobot/token_positions.json" doc="Tokens saved by phase 1; the scheduler marks found tokens in it"/>
   <arg name="strategy" default="shortest_tour" doc="Token order: shortest_tour (real path lengths) or nearest (the seed's)"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 2 view"/>
   <arg name="move_forward_only" default="false" doc="Only move forward (move_base)"/>

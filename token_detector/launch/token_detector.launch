@@ -4,7 +4,7 @@
   <arg name="num_tokens" doc="Number of tokens in the labyrinth (required, at least 1)"/>
   <arg name="skip_roundtrip" default="false" doc="Skip the token-ignoring mapping round trip and search for tokens at once"/>
   <arg name="debug" default="false" doc="Show debug messages (active behaviour) in the console"/>
-  <arg name="output_dir" default="/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
+  <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="shutdown_when_finished" default="false" doc="Exit once all tokens are found (scripted runs); otherwise stand still until Ctrl-C"/>
 
   <node pkg="token_detector" type="token_detector" name="token_detector" output="screen"

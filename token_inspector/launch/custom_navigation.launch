@@ -2,7 +2,7 @@
   <!-- Navigation for phase 2: the saved map, localization (amcl) and move_base, plus rviz.
        On the robot's remote PC these are the real packages as turtlebot3_navigation starts
        them; on plain Debian and in the simulator the workspace's stand-ins (stand_ins:=true). -->
-  <arg name="map_file" default="/killerrobot/saved-map.yaml" doc="Location of the map file (map_server YAML) from phase 1"/>
+  <arg name="map_file" default="$(env HOME)/killerrobot/saved-map.yaml" doc="Location of the map file (map_server YAML) from phase 1"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 2 view"/>
   <arg name="move_forward_only" default="false" doc="Only move forward (the real move_base's DWA planner gets no backward speeds)"/>
   <arg name="stand_ins" default="false" doc="true: map_files, particle_localization and grid_move_base (plain Debian, simulator); false: map_server, amcl and move_base from turtlebot3_navigation, as on the robot's remote PC"/>

@@ -1,5 +1,5 @@
 <launch>
-  <arg name="token_file" default="/killerrobot/token_positions.json"
+  <arg name="token_file" default="$(env HOME)/killerrobot/token_positions.json"
        doc="Token file from phase 1 (positions of the tokens paths lead to)"/>
   <arg name="map_topic" default="map" doc="Latched OccupancyGrid the path lengths are measured on"/>
   <arg name="make_plan_service" default="/move_base/make_plan"

@@ -1,5 +1,5 @@
 <launch>
-  <arg name="token_file" default="/killerrobot/token_positions.json"
+  <arg name="token_file" default="$(env HOME)/killerrobot/token_positions.json"
        doc="Token file from phase 1; the scheduler writes the found flags back into it"/>
   <arg name="strategy" default="shortest_tour"
        doc="Visiting order: shortest_tour (shortest total path, replanned at every request) or the seed's nearest"/>
