@@ -188,8 +188,9 @@ class World(object):
     be None at construction; loaders then pick ``most_open_pose()``.
 
     Attributes: name, segments (N, 4), tokens, start (x, y, yaw),
-    wall_height, bounds (xmin, ymin, xmax, ymax) of the walls, and boxes
-    ((B, 5) array of cx, cy, w, h, yaw; None for a grid world).
+    wall_height, bounds (xmin, ymin, xmax, ymax) of the walls, boxes
+    ((B, 5) array of cx, cy, w, h, yaw; None for a grid world), and
+    warnings: what ``validate`` let pass but a user should hear.
     """
 
     def __init__(self, name, segments, solid, raster_origin, raster_resolution,
@@ -199,6 +200,7 @@ class World(object):
         self.tokens = list(tokens)
         self.start = None if start is None else tuple(float(v) for v in start)
         self.wall_height = float(wall_height)
+        self.warnings = []
         self.boxes = None if boxes is None else np.asarray(boxes, dtype=float).reshape(-1, 5)
         # Raster: solid[row, col] covers the cell whose lower-left corner is
         # raster_origin + resolution * (col, row) in the raster frame, which is
@@ -345,8 +347,14 @@ class World(object):
         x = x0 + c * u - s * v - BURGER_CENTRE_OFFSET
         return (x, y0 + s * u + c * v, 0.0)
 
-    def validate(self, source, token_clearance=TOKEN_WALL_CLEARANCE):
-        """Raise WorldError (message starting with source) if a lab rule is broken."""
+    def validate(self, source, token_clearance=TOKEN_WALL_CLEARANCE, recorded_tokens=False):
+        """Raise WorldError (message starting with source) if a lab rule is broken.
+
+        recorded_tokens: the tokens are positions a robot recorded (a map_server map's
+        token file), which lie closer to walls than the rule when the robot measured a
+        few cm off: a token nearer a wall than token_clearance is then a warning in
+        ``warnings``; one inside a wall is still an error.
+        """
         if not len(self.segments):
             raise WorldError("%s: the world has no walls" % source)
         names = [t.name for t in self.tokens]
@@ -363,8 +371,11 @@ class World(object):
                 if solid:
                     raise WorldError("%s: %s lies inside a wall" % (source, where))
                 if dist < token_clearance:
-                    raise WorldError("%s: %s is %.3f m from a wall (at least %.2f m needed)"
-                                     % (source, where, dist, token_clearance))
+                    problem = "%s: %s is %.3f m from a wall (the lab rule is at least %.2f m)" % (
+                        source, where, dist, token_clearance)
+                    if not recorded_tokens:
+                        raise WorldError(problem)
+                    self.warnings.append(problem)
             gaps = np.hypot(xs[:, None] - xs[None, :], ys[:, None] - ys[None, :])
             gaps[np.diag_indices(len(xs))] = np.inf
             i, j = np.unravel_index(np.argmin(gaps), gaps.shape)

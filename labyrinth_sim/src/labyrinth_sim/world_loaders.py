@@ -223,7 +223,7 @@ def load_map_world(path, tokens_path=None, start=None):
     # on driving there.
     world = World.from_grid(_stem(path), grid.data != 0, grid.resolution, grid.origin, tokens)
     world.start = tuple(start) if start is not None else world.most_open_pose()
-    world.validate(path)
+    world.validate(path, recorded_tokens=True)
     return world
 
 

@@ -158,6 +158,26 @@ def test_map_world_token_file_and_start_given(tmp_path):
     assert world.start == (0.4, 0.2, 1.0)
 
 
+def test_map_world_warns_of_recorded_tokens_near_walls(tmp_path):
+    # Positions a robot recorded sit closer to walls than the 15 cm rule: a warning, not a refusal.
+    folder = os.path.join(LAB_MAPS, "5token_full")
+    world = load_map_world(os.path.join(folder, "saved-map.yaml"))
+    x, y = world.start[0], world.start[1]
+    xs = x + np.arange(0.0, 3.0, 0.01)   # along +x from the start, into the first wall
+    ys = np.full_like(xs, y)
+    near = (xs[np.argmax(world.distance_to_walls(xs, ys) < 0.10)], y)
+    inside = (xs[np.argmax(world.is_solid(xs, ys))], y)
+    near_file = write(tmp_path, "near.json", json.dumps(
+        [{"name": 0, "found": False, "map_position": {"x": near[0], "y": near[1], "angle": 0.0}}]))
+    world = load_map_world(os.path.join(folder, "saved-map.yaml"), tokens_path=near_file)
+    assert len(world.tokens) == 1
+    assert len(world.warnings) == 1 and "token 0" in world.warnings[0] and "from a wall" in world.warnings[0]
+    inside_file = write(tmp_path, "inside.json", json.dumps(
+        [{"name": 0, "found": False, "map_position": {"x": inside[0], "y": inside[1], "angle": 0.0}}]))
+    with pytest.raises(WorldError, match="lies inside a wall"):
+        load_map_world(os.path.join(folder, "saved-map.yaml"), tokens_path=inside_file)
+
+
 def test_map_world_without_token_file(tmp_path):
     folder = os.path.join(LAB_MAPS, "5token_full")
     for name in ("saved-map.yaml", "saved-map.pgm"):
