@@ -7,6 +7,12 @@ to make loops, but only where every wall stays connected to the outer wall,
 so loops never create islands by accident. With ``islands=True`` one inner
 wall piece is cut free of all its neighbours: an island.
 
+Real labyrinths are not all one-piece corridors at right angles. ``rooms``
+opens that many blocks of 2 x 2 or 2 x 3 cells into rooms (every wall inside
+the block goes); ``angled`` also stands one wall piece at 45 degrees across a
+walled corner of each room, touching both walls, so the corner behind it is closed
+off (the robot never gets into a wedge it cannot turn in).
+
 Walls are thin boxes on the grid lines, merged into straight runs, so a
 corridor is ``piece - WALL_THICKNESS`` wide; with the default 0.6 m pieces
 that is 0.55 m for the Burger's 0.21 m footprint. Tokens go one per cell,
@@ -130,6 +136,63 @@ def cut_island(maze, rng):
             maze.walls.discard(wall)
 
 
+def open_rooms(maze, rng, count):
+    """Open count blocks of 2 x 2 or 2 x 3 cells into rooms, apart from each other; their blocks.
+
+    A block whose inner walls held other walls to the outer wall is not opened: no islands.
+    """
+    blocks = []
+    for _ in range(100 * count):
+        if len(blocks) == count:
+            break
+        rows, cols = rng.choice([(2, 2), (2, 3), (3, 2)])
+        if rows > maze.rows or cols > maze.cols:
+            continue
+        r, c = rng.randrange(maze.rows - rows + 1), rng.randrange(maze.cols - cols + 1)
+        # A cell's gap between two rooms keeps each room's walls standing.
+        if any(r <= r1 + h and r1 <= r + rows and c <= c1 + w and c1 <= c + cols for r1, c1, h, w in blocks):
+            continue
+        cells = [(r + i, c + j) for i in range(rows) for j in range(cols)]
+        inside = set(maze.wall_between(a, b) for a in cells for b in cells
+                     if a < b and abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1) & maze.walls
+        maze.walls -= inside
+        if maze.islands():   # the walls inside held others to the outer wall
+            maze.walls |= inside
+            continue
+        blocks.append((r, c, rows, cols))
+    if len(blocks) < count:
+        raise ValueError("%d rooms do not fit in a %d x %d labyrinth" % (count, maze.rows, maze.cols))
+    return blocks
+
+
+def corner_panels(maze, rng, blocks, piece):
+    """A wall piece at 45 degrees across a walled corner of each room that has one; (box, cell) pairs.
+
+    The piece's ends lie on the two walls of the corner (caps overlapping them), so the
+    triangle behind it is closed.
+    """
+    reach = piece / math.sqrt(2.0)   # from the corner along each wall to the piece's ends
+    panels = []
+    for r, c, rows, cols in blocks:
+        corners = []
+        for i, di in ((r, 1), (r + rows, -1)):
+            for j, dj in ((c, 1), (c + cols, -1)):
+                along_row = tuple(sorted([(i, j), (i, j + dj)]))
+                along_col = tuple(sorted([(i, j), (i + di, j)]))
+                if along_row in maze.walls and along_col in maze.walls:
+                    cell = (i if di > 0 else i - 1, j if dj > 0 else j - 1)
+                    if cell != (0, 0):   # the robot starts there
+                        corners.append((i, j, di, dj, cell))
+        if not corners:
+            continue
+        i, j, di, dj, cell = rng.choice(corners)
+        x, y = j * piece, i * piece
+        box = (x + dj * reach / 2.0, y + di * reach / 2.0, piece + WALL_THICKNESS, WALL_THICKNESS,
+               math.atan2(di, -dj))
+        panels.append((box, cell))
+    return panels
+
+
 def wall_boxes(maze, piece):
     """Wall pieces merged into straight runs, as boxes (cx, cy, w, h, yaw)."""
     boxes = []
@@ -158,11 +221,13 @@ def wall_boxes(maze, piece):
 
 
 def generate_labyrinth(seed, rows, cols, piece=0.6, islands=False, tokens=None,
-                       loop_fraction=0.1):
+                       loop_fraction=0.1, rooms=0, angled=False):
     """A random labyrinth World, the same for the same arguments.
 
     tokens: how many tokens (default: about one cell in three, at most
     rows * cols - 1). loop_fraction: share of inner walls opened for loops.
+    rooms: blocks of cells opened into rooms; angled: a 45-degree wall piece
+    across a corner of each room.
     """
     rng = random.Random(seed)
     maze = Maze(rows, cols)
@@ -170,8 +235,12 @@ def generate_labyrinth(seed, rows, cols, piece=0.6, islands=False, tokens=None,
     open_loops(maze, rng, loop_fraction)
     if islands:
         cut_island(maze, rng)
+    blocks = open_rooms(maze, rng, rooms)
+    panels = corner_panels(maze, rng, blocks, piece) if angled else []
 
-    cells = [(r, c) for r in range(rows) for c in range(cols) if (r, c) != (0, 0)]
+    # No token in a cell a panel cuts: the closed triangle and the panel take its middle.
+    cut = set(cell for _, cell in panels)
+    cells = [(r, c) for r in range(rows) for c in range(cols) if (r, c) != (0, 0) and (r, c) not in cut]
     count = max(1, rows * cols // 3) if tokens is None else tokens
     if count > len(cells):
         raise ValueError("%d tokens do not fit in %d cells" % (count, len(cells)))
@@ -189,7 +258,7 @@ def generate_labyrinth(seed, rows, cols, piece=0.6, islands=False, tokens=None,
     # Start facing an open neighbour of the first cell.
     r, c = maze.open_cells((0, 0))[0]
     start = (0.5 * piece, 0.5 * piece, math.atan2(r, c))
-    world = World.from_boxes("labyrinth-%d-%dx%d" % (seed, rows, cols), wall_boxes(maze, piece),
-                             token_list, start)
+    world = World.from_boxes("labyrinth-%d-%dx%d" % (seed, rows, cols),
+                             wall_boxes(maze, piece) + [box for box, _ in panels], token_list, start)
     world.validate(world.name)
     return world

@@ -64,17 +64,29 @@ FLOOR_TILE_TOP = 0.005
 
 
 RANDOM_ROWS, RANDOM_COLS = 6, 8  # pieces of a random:SEED labyrinth, about the lab's size
+RANDOM_OPTIONS = ("islands", "rooms", "angled")
+RANDOM_ROOMS = 2
 
 
 def resolve_world(name, worlds_dir):
-    """The World a user names: a path, a shipped world (worlds_dir/NAME.yaml) or random:SEED[:islands]."""
+    """The World a user names: a path, a shipped world (worlds_dir/NAME.yaml) or random:SEED[:OPTION...].
+
+    Options of a generated labyrinth: islands (one wall piece standing free), rooms (two
+    rooms of 2 x 2 or 2 x 3 pieces), angled (those rooms with a 45-degree wall across a corner).
+    """
     if name.startswith("random:"):
         parts = name.split(":")
+        options = set(parts[2:])
         try:
             seed = int(parts[1])
+            if not options <= set(RANDOM_OPTIONS):
+                raise ValueError(name)
         except (IndexError, ValueError):
-            raise WorldError("%s: expected random:SEED or random:SEED:islands" % name)
-        return generate_labyrinth(seed, RANDOM_ROWS, RANDOM_COLS, islands="islands" in parts[2:])
+            raise WorldError("%s: expected random:SEED with options from %s, e.g. random:3:rooms:angled"
+                             % (name, ", ".join(RANDOM_OPTIONS)))
+        return generate_labyrinth(seed, RANDOM_ROWS, RANDOM_COLS, islands="islands" in options,
+                                  rooms=RANDOM_ROOMS if options & {"rooms", "angled"} else 0,
+                                  angled="angled" in options)
     if os.sep not in name and not os.path.splitext(name)[1]:
         name = os.path.join(worlds_dir, name + ".yaml")
     return load_world(name)

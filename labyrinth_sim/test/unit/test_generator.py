@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy import ndimage
 
 from labyrinth_sim.generator import WALL_THICKNESS, generate_labyrinth
 from labyrinth_sim.world import TOKEN_SPACING, TOKEN_WALL_CLEARANCE, box_corners
@@ -98,3 +99,49 @@ def test_impossible_requests_raise():
         generate_labyrinth(0, 1, 3, islands=True)
     with pytest.raises(ValueError, match="too small for the token clearance"):
         generate_labyrinth(0, 3, 3, piece=0.3)
+
+
+def largest_clearance(world):
+    """The largest distance from a free point of the floor to a wall (m)."""
+    x0, y0, x1, y1 = world.bounds
+    xs, ys = np.meshgrid(np.arange(x0, x1, 0.02), np.arange(y0, y1, 0.02))
+    xs, ys = xs.ravel(), ys.ravel()
+    free = ~world.is_solid(xs, ys)
+    return world.distance_to_walls(xs[free], ys[free]).max()
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_rooms_are_wider_than_a_corridor(seed):
+    rooms = generate_labyrinth(seed, 6, 8, rooms=2)
+    # A corridor's middle is half a piece from its walls; a room's middle a whole piece.
+    assert largest_clearance(rooms) > 0.5
+    assert wall_components(rooms) == 1
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_angled_walls_stand_at_45_degrees_and_keep_the_lab_rules(seed):
+    world = generate_labyrinth(seed, 6, 8, rooms=2, angled=True)   # validate() ran: the rules hold
+    angles = [b[4] for b in world.boxes if abs(np.sin(2.0 * b[4])) > 0.99]
+    assert 1 <= len(angles) <= 2
+    # The triangle behind each panel is closed off: no free path leads there from the start.
+    step = 0.01
+    x0, y0, x1, y1 = world.bounds
+    xs, ys = np.meshgrid(np.arange(x0, x1, step), np.arange(y0, y1, step))
+    free = ~world.is_solid(xs.ravel(), ys.ravel()).reshape(xs.shape)
+    regions, _ = ndimage.label(free)
+
+    def region(x, y):
+        return regions[int(round((y - y0) / step)), int(round((x - x0) / step))]
+
+    for cx, cy, w, h, yaw in world.boxes:
+        if abs(np.sin(2.0 * yaw)) > 0.99:
+            # The corner lies a quarter piece behind the panel's middle, square to it.
+            normal = np.array([-np.sin(yaw), np.cos(yaw)])
+            inside = [region(*([cx, cy] + side * 0.15 * normal)) for side in (1, -1)]
+            assert region(*world.start[:2]) in inside and inside[0] != inside[1]
+    assert world.distance_to_walls(np.array([t.x for t in world.tokens]),
+                                   np.array([t.y for t in world.tokens])).min() >= TOKEN_WALL_CLEARANCE
+
+
+def test_options_leave_the_plain_labyrinths_as_they_were():
+    assert np.array_equal(generate_labyrinth(3, 6, 8).boxes, generate_labyrinth(3, 6, 8, rooms=0).boxes)
