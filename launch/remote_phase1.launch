@@ -6,10 +6,10 @@
   <arg name="debug" default="false" doc="Show the active behaviour in the console"/>
   <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 1 view"/>
-  <arg name="stand_ins" default="false" doc="Use the workspace's SLAM stand-in instead of gmapping"/>
+  <arg name="stack" default="real" doc="real: gmapping; stand_ins: the workspace's SLAM stand-in"/>
 
   <include file="$(find token_detector)/launch/custom_slam.launch">
-    <arg name="stand_ins" value="$(arg stand_ins)"/>
+    <arg name="stack" value="$(arg stack)"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
   </include>
   <include file="$(find token_detector)/launch/token_detector.launch">

@@ -1,5 +1,5 @@
 <launch>
-  <!-- Phase 1 in the simulator: robot, SLAM stand-in, pose transformer and token_detector. -->
+  <!-- Phase 1 in the simulator: robot, SLAM (gmapping, or the stand-in), pose transformer and token_detector. -->
   <arg name="world" default="lab" doc="Simulator world (see labyrinth_sim simulation.launch)"/>
   <arg name="num_tokens" doc="Tokens to find (the world's token count)"/>
   <arg name="output_dir" doc="Where the map and token_positions.json are written"/>
@@ -8,6 +8,7 @@
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
+  <arg name="stack" default="stand_ins" doc="stand_ins (the simulator's default until the real amcl passes phase 2 here, see token_inspector/README.md) or real: the upstream gmapping, map_server, amcl and move_base"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -15,7 +16,8 @@
     <arg name="seed" value="$(arg seed)"/>
   </include>
   <include file="$(find token_detector)/launch/custom_slam.launch">
-    <arg name="stand_ins" value="true"/>
+    <arg name="stack" value="$(arg stack)"/>
+    <arg name="robot_description" value="false"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
   </include>
   <include file="$(find token_detector)/launch/token_detector.launch">

@@ -29,9 +29,10 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>token_detector</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
-  <!-- custom_navigation.launch: the real map_server, amcl and move_base (with DWA) as turtlebot3_navigation starts them. -->
+  <!-- custom_navigation.launch: the real map_server, amcl and move_base as turtlebot3_navigation starts them, with the planners param/move_base.yaml names. -->
   <exec_depend>amcl</exec_depend>
   <exec_depend>dwa_local_planner</exec_depend>
+  <exec_depend>global_planner</exec_depend>
   <exec_depend>map_server</exec_depend>
   <exec_depend>move_base</exec_depend>
   <exec_depend>turtlebot3_bringup</exec_depend>

@@ -81,7 +81,7 @@ def test_remote_pc_installs_the_navigation_its_launch_files_start(catkin_ws):
     # custom_slam.launch starts gmapping through turtlebot3_slam (which does not depend on it).
     assert {'gmapping', 'turtlebot3_slam', 'turtlebot3_bringup'} <= declared(os.path.join(ROOT, 'token_detector'))
     # custom_navigation.launch: map_server, amcl and move_base with the planners the params name.
-    assert {'map_server', 'amcl', 'move_base', 'dwa_local_planner', 'turtlebot3_navigation',
+    assert {'map_server', 'amcl', 'move_base', 'dwa_local_planner', 'global_planner', 'turtlebot3_navigation',
             'turtlebot3_bringup'} <= declared(os.path.join(ROOT, 'token_inspector'))
 
 

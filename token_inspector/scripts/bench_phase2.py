@@ -40,6 +40,7 @@ LAB_MAPS = [os.path.join(ROOT, "maps", "lab", name, "saved-map.yaml")
             for name in ("5token_full", "7token_round")]
 WORLDS = os.path.join(ROOT, "labyrinth_sim", "worlds")
 STRATEGIES = ("shortest_tour", "nearest")
+STACKS = ("real", "stand_ins")
 RESOLUTION = 0.05
 LOCALIZED_WITHIN = 0.05   # m, acceptance: true error of the localized estimate
 IDENTITY = (0.0, 0.0, 0.0)
@@ -72,7 +73,7 @@ def world_files(name, workdir, phase1_out=None):
     return name, stem + ".yaml", tokens, world, IDENTITY
 
 
-def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, port, workdir, time_limit,
+def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, speed, port, workdir, time_limit,
              log=None):
     """One run's figures; log: a file for the launch's output (None: discarded)."""
     copy = os.path.join(workdir, "tokens_%s.json" % strategy)
@@ -84,7 +85,7 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, 
         ["roslaunch", "-p", str(port), os.path.join(ROOT, "launch", "sim_phase2.launch"),
          "world:=" + world_arg, "map_file:=" + map_yaml, "token_file:=" + copy,
          "start_x:=%r" % start[0], "start_y:=%r" % start[1], "start_yaw:=%r" % start[2],
-         "strategy:=" + strategy, "speed:=%s" % speed],
+         "strategy:=" + strategy, "stack:=" + stack, "speed:=%s" % speed],
         env=env, stdout=output, stderr=subprocess.STDOUT)
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
@@ -175,6 +176,11 @@ def main():
     parser.add_argument("--runs", type=int, default=10, help="random starts per world")
     parser.add_argument("--worlds", nargs="+", default=["small", "lab", "loop", "island"] + LAB_MAPS,
                         help="shipped worlds, random:N, or map_server yaml files (their own world)")
+    parser.add_argument("--stacks", nargs="+", default=["stand_ins"], choices=STACKS,
+                        help="navigation stacks to run on: the real map_server, amcl and move_base, "
+                        "or the workspace's stand-ins")
+    parser.add_argument("--strategies", nargs="+", default=list(STRATEGIES), choices=STRATEGIES,
+                        help="scheduler strategies")
     parser.add_argument("--speed", default="4", help="simulation speed (times real time)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the start poses")
     parser.add_argument("--port", type=int, default=11680, help="port of the runs' ROS master")
@@ -187,7 +193,7 @@ def main():
     parser.add_argument("--phase1", help="phase 1 outputs per world (bench_mission.py --out, OUT/WORLD/): "
                         "run phase 2 on the maps and tokens phase 1 saved there")
     parser.add_argument("--logs", help="keep each run's launch output in this folder "
-                        "(WORLD_RUN_STRATEGY.log)")
+                        "(WORLD_RUN_STACK_STRATEGY.log)")
     args = parser.parse_args()
     if args.monitor:
         return monitor(args)
@@ -200,19 +206,21 @@ def main():
             world_arg, map_yaml, tokens, world, map_in_world = world_files(
                 name, workdir, None if name.endswith(".yaml") else args.phase1)
             reachable = sim_runs.reaches_all(sim_runs.map_distances(map_yaml, tokens), map_in_world)
-            results = {strategy: [] for strategy in STRATEGIES}
+            rows = [(stack, strategy) for stack in args.stacks for strategy in args.strategies]
+            results = {row: [] for row in rows}
             for run in range(args.runs):
                 start = sim_runs.random_start(world, reachable, rng)
-                for strategy in STRATEGIES:
-                    log = args.logs and os.path.join(args.logs, "%s_%d_%s.log" % (world.name, run, strategy))
-                    result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy,
+                for stack, strategy in rows:
+                    log = args.logs and os.path.join(args.logs, "%s_%d_%s_%s.log" % (world.name, run, stack, strategy))
+                    result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack,
                                       args.speed, args.port, workdir, args.time_limit, log)
                     result["start"] = start   # in the world frame, to repeat the run
-                    results[strategy].append(result)
-                    print("%s run %d %s: %s" % (world.name, run, strategy, json.dumps(result)),
+                    results[stack, strategy].append(result)
+                    print("%s run %d %s %s: %s" % (world.name, run, stack, strategy, json.dumps(result)),
                           flush=True)
-            for strategy in STRATEGIES:
-                print("%-14s %-13s %s" % (world.name, strategy, summary(results[strategy])), flush=True)
+            for stack, strategy in rows:
+                print("%-14s %-9s %-13s %s" % (world.name, stack, strategy, summary(results[stack, strategy])),
+                      flush=True)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     return 0

@@ -15,7 +15,7 @@ Visualization Manager:
     - Class: rviz/Path
       Name: plan
       Enabled: true
-      Topic: /move_base/plan
+      Topic: /move_base/GlobalPlanner/plan
       Color: 25; 255; 0
     - Class: rviz/Group
       Name: off group
@@ -35,7 +35,7 @@ Visualization Manager:
 def test_displays_with_topics_colours_and_groups():
     displays = {display.name: display for display in read_displays(CONFIG)}
     assert displays['plan'].cls == 'rviz/Path'
-    assert displays['plan'].topic == '/move_base/plan'
+    assert displays['plan'].topic == '/move_base/GlobalPlanner/plan'
     assert displays['plan'].colour == (25, 255, 0)
     assert displays['camera'].topic == '/image_viewer/annotated'
     assert displays['tokens'].topic == '/tokens'
@@ -45,9 +45,9 @@ def test_displays_with_topics_colours_and_groups():
 
 def test_topic_problems_name_missing_and_mistyped_topics():
     displays = read_displays(CONFIG)
-    assert topic_problems(displays, {'/move_base/plan': 'nav_msgs/Path',
+    assert topic_problems(displays, {'/move_base/GlobalPlanner/plan': 'nav_msgs/Path',
                                      '/image_viewer/annotated': 'sensor_msgs/Image'}) == []
-    problems = topic_problems(displays, {'/move_base/plan': 'nav_msgs/Odometry'})
+    problems = topic_problems(displays, {'/move_base/GlobalPlanner/plan': 'nav_msgs/Odometry'})
     assert len(problems) == 2
     assert 'plan' in problems[0] and 'nav_msgs/Odometry' in problems[0]
     assert 'nothing publishes /image_viewer/annotated' in problems[1]
@@ -80,9 +80,10 @@ def test_shipped_configs_read(config):
 
 
 def test_phase2_view_has_every_layer_of_issue_7():
-    # The topics as the phase 2 nodes publish them (rostopic list of launch/sim_phase2.launch).
+    # The topics as the phase 2 nodes publish them (rostopic list of launch/sim_phase2.launch: the
+    # real move_base's GlobalPlanner plans on its own topic).
     wanted = {('rviz/Map', '/map'), ('rviz/LaserScan', '/scan'), ('rviz/PoseArray', '/particlecloud'),
-              ('rviz/PoseWithCovariance', '/amcl_pose'), ('rviz/Path', '/move_base/plan'),
+              ('rviz/PoseWithCovariance', '/amcl_pose'), ('rviz/Path', '/move_base/GlobalPlanner/plan'),
               ('rviz/MarkerArray', '/inspector/tokens')}
     root = os.path.join(os.path.dirname(__file__), '..', '..', '..')
     with open(os.path.join(root, 'token_inspector', 'rviz', 'phase2.rviz')) as text:

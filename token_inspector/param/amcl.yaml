@@ -1,0 +1,32 @@
+# amcl parameters of phase 2, loaded over turtlebot3_navigation's amcl.launch (what is not
+# here is TurtleBot3's). Measured in the simulator against the true pose, on estimates amcl
+# called sure (covariance below the seed's 0.007), median position error / median yaw error:
+#   lab map 5token_full, one kidnapped start:
+#     TurtleBot3's parameters                                  7.3 cm / 0.15 rad
+#     this file but for its four odometry lines ("diff", 0.1)  5.2 cm / 0.11 rad
+#   small world, one kidnapped start:
+#     "diff", alphas 0.02, sigma 0.05, 90 beams               12.5 cm / 0.20 rad
+#       the same with exact sensors and odometry               4.6 cm / 0.04 rad
+#     this file ("diff-corrected")                             3.3 cm / 0.014 rad
+#   (the workspace's amcl stand-in, 5token_full:               0.8 cm / 0.02 rad)
+# The steady yaw error goes with amcl's "diff" model, the old one with a known error in its
+# noise terms; "diff-corrected" wants alphas about ten times smaller, as its documentation
+# says. The Burger's wheel odometry drifts a few degrees per metre, well inside these.
+odom_model_type: diff-corrected
+odom_alpha1: 0.02
+odom_alpha2: 0.02
+odom_alpha3: 0.02
+odom_alpha4: 0.02
+# The LDS-01: +-1.5 cm up to 0.5 m, +-5 % beyond, on walls 5 cm thick. TurtleBot3's sigma 0.2
+# and z_rand 0.5 let a cloud 10 cm off fit as well as one on the robot. 60 of the 360 beams
+# keep the likelihood from collapsing the cloud on one scan among look-alike corridors.
+laser_max_beams: 60
+laser_sigma_hit: 0.1
+laser_z_hit: 0.95
+laser_z_rand: 0.05
+# A kidnapped start spreads max_particles over the whole free space: 3000 leave the lab's
+# look-alike corridors too thinly covered.
+max_particles: 10000
+# An update every 10 cm or 0.1 rad: two a second at 0.22 m/s (TurtleBot3: every 20 cm).
+update_min_d: 0.1
+update_min_a: 0.1
