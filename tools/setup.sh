@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
     --role) ROLE="$2"; shift 2 ;;
     --dry-run) DRY_RUN=true; shift ;;
     --system) SYSTEM="$2"; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +38,7 @@ if [ -z "$SYSTEM" ]; then . /etc/os-release; SYSTEM="${ID}-${VERSION_ID}"; fi
 # shellcheck source=tools/sources.sh
 source "$TOKEN_ROOT/tools/sources.sh"
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+quietly() { "$@" >/dev/null; }
 # True when a step must run: always in a dry run, else when the test says it is not done yet.
 todo() { $DRY_RUN || ! "$@"; }
 
@@ -88,7 +89,7 @@ install_debian() {
   fi
   log "Debian packages: installing ${missing[*]}"
   run as_root apt-get update -qq
-  run as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  run quietly as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
 # Debian has no xacro: ROS 1's xacro from PyPI, made a catkin package by tools/underlay/xacro.*.
@@ -114,7 +115,7 @@ build_underlay() {
     log "underlay: built at the pinned commits ($TOKEN_UNDERLAY)"
     return
   fi
-  log "underlay: building navigation, slam_gmapping and turtlebot3 in $TOKEN_UNDERLAY (10-20 minutes)"
+  log "underlay: building navigation, slam_gmapping and turtlebot3 in $TOKEN_UNDERLAY (about 5 minutes at -j2)"
   fetch_sources "$ROOT/underlay.rosinstall" "$TOKEN_UNDERLAY/src"
   fetch_xacro
   run mkdir -p "$TOKEN_UNDERLAY/compat/pluginlib"
