@@ -79,3 +79,22 @@ def test_the_camera_runs_as_the_seed_set_it_up():
     assert (params['width'], params['height'], params['saturation'], params['awb_mode']) == (410, 308, 70, 'incandescent')
     assert params['camera_info_url'] == 'package://raspicam_node/camera_info/camerav2_410x308.yaml'
     assert camera.name == 'raspicam_node'   # images on /raspicam_node/image/compressed
+
+
+def params_of(path, args):
+    return {name: param.value for name, param in
+            roslaunch.config.load_config_default([(os.path.join(ROOT, path), args)], None).params.items()}
+
+
+def test_our_navigation_parameters_lie_over_turtlebot3s():
+    slam = params_of('token_detector/launch/custom_slam.launch', ['open_rviz:=false'])
+    assert slam['/turtlebot3_slam_gmapping/delta'] == 0.02                 # the seed's, TurtleBot3: 0.05
+    assert slam['/turtlebot3_slam_gmapping/particles'] == 100              # TurtleBot3's own
+    nav = params_of('token_inspector/launch/custom_navigation.launch', ['open_rviz:=false'])
+    assert nav['/amcl/odom_model_type'] == 'diff-corrected'                # TurtleBot3: diff
+    assert nav['/amcl/laser_sigma_hit'] == 0.1                             # TurtleBot3: 0.2
+    assert nav['/move_base/base_global_planner'] == 'global_planner/GlobalPlanner'
+    assert nav['/move_base/base_local_planner'] == 'dwa_local_planner/DWAPlannerROS'
+    assert (nav['/move_base/global_costmap/inflation_radius'], nav['/move_base/global_costmap/cost_scaling_factor'],
+            nav['/move_base/local_costmap/inflation_radius'], nav['/move_base/local_costmap/cost_scaling_factor']) == (
+        0.5, 80.0, 1.0, 40.0)                                              # the seed's costmaps
