@@ -2,7 +2,7 @@
 # Sets up and builds the workspace, then runs every check:
 #   vermin      the code runs on the robot's remote PC (Python 3.8)
 #   catkin_lint the packages follow catkin's rules
-#   pytest      unit tests of the plain-Python algorithms, no ROS master; */test/build:
+#   pytest      unit tests of the plain-Python algorithms, no ROS master; */test/workspace:
 #               upstream drivers built against this workspace
 #   rostest     every */test/*.test: nodes against bag replays and the simulator
 # Exits non-zero when anything fails; the last line counts the test cases.
@@ -61,7 +61,7 @@ step "catkin_lint" bash -c "$(declare -f packages); packages | xargs catkin_lint
 run_unit_tests() {
   # One pytest per folder: packages may hold test modules of the same name.
   local status=0 dir
-  for dir in $(ls -d */test/unit test/unit */test/build test/build 2>/dev/null); do
+  for dir in $(ls -d */test/unit test/unit */test/workspace test/workspace 2>/dev/null); do
     printf -- '--- pytest %s\n' "$dir"
     python3 -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest-$(echo "$dir" | tr / _).xml" "$dir" ||
       status=1
