@@ -120,14 +120,9 @@ build_underlay() {
   fetch_xacro
   run mkdir -p "$TOKEN_UNDERLAY/compat/pluginlib"
   $DRY_RUN || echo '#include <pluginlib/class_list_macros.hpp>' >"$TOKEN_UNDERLAY/compat/pluginlib/class_list_macros.h"
-  if $DRY_RUN; then
-    run catkin_make -C "$TOKEN_UNDERLAY" --only-pkg-with-deps "${UNDERLAY_PACKAGES[@]}" -j2 "${UNDERLAY_CMAKE_ARGS[@]}"
-    return
-  fi
-  (cd "$TOKEN_UNDERLAY" && flock "$TOKEN_TOOLS/build.lock" catkin_make --only-pkg-with-deps "${UNDERLAY_PACKAGES[@]}" \
-     -j2 "${UNDERLAY_CMAKE_ARGS[@]}" >"$TOKEN_UNDERLAY/build.log" 2>&1) ||
-    { tail -40 "$TOKEN_UNDERLAY/build.log"; log "underlay build failed, full log: $TOKEN_UNDERLAY/build.log"; exit 1; }
-  echo "$want" >"$stamp"
+  catkin_build "$TOKEN_UNDERLAY" "$TOKEN_UNDERLAY/build.log" --only-pkg-with-deps "${UNDERLAY_PACKAGES[@]}" -j2 \
+    "${UNDERLAY_CMAKE_ARGS[@]}"
+  $DRY_RUN || echo "$want" >"$stamp"
 }
 
 # A clone outside a catkin workspace: .ws/src holds a link to it and the robot-side sources.
@@ -187,17 +182,24 @@ setup_venv() {
   fi
 }
 
+# catkin_make ARGS in workspace WS, its output into LOG; on failure the log's tail, and exit.
+catkin_build() {
+  local ws="$1" build_log="$2"
+  shift 2
+  if $DRY_RUN; then run catkin_make -C "$ws" "$@"; return; fi
+  mkdir -p "$TOKEN_TOOLS"
+  # One build at a time: several shells (or test runs) may share these workspaces.
+  (cd "$ws" && flock "$TOKEN_TOOLS/build.lock" catkin_make "$@" >"$build_log" 2>&1) ||
+    { tail -40 "$build_log"; log "build failed, full log: $build_log"; exit 1; }
+}
+
 # catkin_make of the workspace, on top of what is sourced (the underlay, or /opt/ros/noetic).
 build_workspace() {
   local args=(-DPYTHON_EXECUTABLE=/usr/bin/python3)
   # The Raspberry Pi has 1 GB: raspicam_node's build runs out of memory with more jobs.
   if [ "$ROLE" = robot ]; then args+=(--only-pkg-with-deps token_bringup -j1); else args+=(-DCATKIN_ENABLE_TESTING=ON); fi
   log "catkin_make in $TOKEN_WS"
-  if $DRY_RUN; then run catkin_make -C "$TOKEN_WS" "${args[@]}"; return; fi
-  mkdir -p "$TOKEN_TOOLS"
-  # One build at a time: several shells (or test runs) may share this workspace.
-  (cd "$TOKEN_WS" && flock "$TOKEN_TOOLS/build.lock" catkin_make "${args[@]}" >"$TOKEN_TOOLS/build.log" 2>&1) ||
-    { tail -40 "$TOKEN_TOOLS/build.log"; log "build failed, full log: $TOKEN_TOOLS/build.log"; exit 1; }
+  catkin_build "$TOKEN_WS" "$TOKEN_TOOLS/build.log" "${args[@]}"
 }
 
 source_ros() {

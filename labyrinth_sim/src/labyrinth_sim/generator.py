@@ -227,7 +227,7 @@ def generate_labyrinth(seed, rows, cols, piece=0.6, islands=False, tokens=None,
     tokens: how many tokens (default: about one cell in three, at most
     rows * cols - 1). loop_fraction: share of inner walls opened for loops.
     rooms: blocks of cells opened into rooms; angled: a 45-degree wall piece
-    across a corner of each room.
+    across a walled corner of each room that has one.
     """
     rng = random.Random(seed)
     maze = Maze(rows, cols)
