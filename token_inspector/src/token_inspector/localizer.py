@@ -22,10 +22,14 @@ once all of these hold:
   not enough: a wall follower circling a small island (lab: 1.3 m by
   0.3 m) goes round a loop that a look-alike loop elsewhere fits for a
   metre or two; the straight line alone never passes there. On the way
-  amcl may be unsure for a moment (the yaw variance passes 0.007 in a
-  U-turn): such estimates do not end the stretch; a scan that does not
-  fit, or an estimate that jumps, does. confirm_distance 0 gives the
-  seed's gate.
+  amcl may be unsure for a while (its yaw variance passes 0.007 in every
+  turn, for seconds): such estimates neither start nor pass a stretch, but
+  they do not end it and their way counts; a scan that does not fit, or a
+  jump between two estimates, ends it. (Measured on the lab map 5token_full:
+  counting the way of sure estimates only, the jump from the last sure one
+  to the next after a long turn ended stretch after stretch of a cloud
+  within 3 cm of the truth, and the gate never passed in 300 s.)
+  confirm_distance 0 gives the seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
@@ -122,15 +126,15 @@ class LocalizationGate(object):
             step = math.hypot(estimate.x - latest.x, estimate.y - latest.y)
             if step > MAX_STEP:
                 self.confirming = None   # the cloud jumped
-        if not self.confident(estimate):
-            return False                 # unsure for a moment: ends nothing
         if self.confirming is None:
+            if not self.confident(estimate):
+                return False
             first, along = estimate, 0.0
         else:
-            along += step
+            along += step                # unsure for a moment: the way still counts
         self.confirming = (first, estimate, along)
         straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
-        if straight >= self.confirm_distance or along >= self.confirm_path:
+        if self.confident(estimate) and (straight >= self.confirm_distance or along >= self.confirm_path):
             self.localized = estimate
         return self.localized is not None
 

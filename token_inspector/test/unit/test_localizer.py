@@ -121,6 +121,15 @@ def test_amcl_unsure_for_a_moment_ends_no_stretch():
     assert gate.update(estimate(5.0, x=1.0), 0.97)
 
 
+def test_a_long_unsure_turn_counts_its_way_and_only_a_sure_estimate_passes():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate.start(0.0)
+    assert not gate.update(estimate(1.0, x=0.0), 0.97)
+    for stamp, x in enumerate((0.2, 0.4, 0.6, 0.8, 1.0, 1.2), start=2):
+        assert not gate.update(estimate(stamp, x=x, var=0.05), 0.97)   # 1.2 m unsure, 0.2 m steps
+    assert gate.update(estimate(8.0, x=1.3), 0.97)
+
+
 def test_shuttling_counts_along_the_path_only():
     gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
