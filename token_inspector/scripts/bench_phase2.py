@@ -2,7 +2,7 @@
 """Benchmark of phase 2 in the simulator: N random kidnapped starts per world, both strategies.
 
     bench_phase2.py [--runs 10] [--worlds small lab loop island LAB_MAP.yaml ...] [--speed 4]
-                    [--phase1 OUT] [--logs DIR]
+                    [--phase1 OUT] [--logs DIR] [--record DIR]
 
 Each run launches launch/sim_phase2.launch on a master of its own, from the
 same random start for ``shortest_tour`` and the seed's ``nearest``, with a
@@ -15,7 +15,8 @@ lab maps) are their own world. Prints per world and strategy: localization succe
 phase 1's maps differs from the truth by the map's own error, see sim_runs.MapDisplacement)
 and time, tour time, driven / optimal tour length (the optimum over
 geodesics from the true pose where the tour began), token visits, Finished,
-bumps; and the median ratio.
+bumps; and the median ratio. --record keeps each run's amcl_pose, scans and truth
+(WORLD_RUN_STACK_STRATEGY.json) for bench_gate.py to replay the localization gate on.
 """
 import argparse
 import json
@@ -74,8 +75,9 @@ def world_files(name, workdir, phase1_out=None):
 
 
 def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, speed, port, workdir, time_limit,
-             log=None):
-    """One run's figures; log: a file for the launch's output (None: discarded)."""
+             log=None, record=None):
+    """One run's figures; log: a file for the launch's output (None: discarded); record: a file
+    for the run's amcl_pose, scan and truth messages (None: not kept)."""
     copy = os.path.join(workdir, "tokens_%s.json" % strategy)
     shutil.copyfile(tokens, copy)
     result = os.path.join(workdir, "result_%s.json" % strategy)
@@ -90,7 +92,7 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, 
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
                         "--map", map_yaml, "--tokens", tokens, "--world", world_arg,
-                        "--time-limit", str(time_limit),
+                        "--time-limit", str(time_limit)] + (["--record", record] if record else []) + [
                         "--map-in-world"] + ["%r" % value for value in map_in_world], env=env, check=False)
     finally:
         launch.terminate()
@@ -104,8 +106,9 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, 
 def monitor(args):
     """Record one run (a node on the run's master) and write its figures as JSON."""
     import rospy
-    from geometry_msgs.msg import PointStamped, PoseStamped
+    from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
     from rosgraph_msgs.msg import Log
+    from sensor_msgs.msg import LaserScan
 
     from current_pos.planar import yaw_from_quaternion
 
@@ -131,6 +134,16 @@ def monitor(args):
     rospy.Subscriber("/sim/bump", PointStamped, on_bump)
     rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and record.add_log(
         m.header.stamp.to_sec(), m.msg), queue_size=100)
+    raw = {"map": args.map, "map_in_world": args.map_in_world, "amcl_pose": [], "scan": []}
+    if args.record:
+        rospy.Subscriber("/amcl_pose", PoseWithCovarianceStamped, lambda m: raw["amcl_pose"].append(
+            [m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y,
+             yaw_from_quaternion(m.pose.pose.orientation.x, m.pose.pose.orientation.y,
+                                 m.pose.pose.orientation.z, m.pose.pose.orientation.w)]
+            + list(m.pose.covariance)), queue_size=100)
+        rospy.Subscriber("/scan", LaserScan, lambda m: raw["scan"].append(
+            [m.header.stamp.to_sec(), m.angle_min, m.angle_increment, m.range_min, m.range_max,
+             [round(r, 4) for r in m.ranges]]), queue_size=100)
     # Sim time from the truth's stamps: this node may start before roslaunch sets /use_sim_time.
     while not rospy.is_shutdown() and record.finished is None and (
             not record.truth or record.truth[-1][0] - record.started < args.time_limit):
@@ -152,6 +165,10 @@ def monitor(args):
                            unstood=record.unstood_tokens(tokens))
     with open(args.monitor, "w") as f:
         json.dump(figures, f)
+    if args.record:
+        raw.update(truth=record.truth, started=record.started, localized=record.localized, figures=figures)
+        with open(args.record, "w") as f:
+            json.dump(raw, f)
 
 
 def summary(results):
@@ -194,13 +211,16 @@ def main():
                         "run phase 2 on the maps and tokens phase 1 saved there")
     parser.add_argument("--logs", help="keep each run's launch output in this folder "
                         "(WORLD_RUN_STACK_STRATEGY.log)")
+    parser.add_argument("--record", help="keep each run's amcl_pose, scan and truth messages in this folder "
+                        "(WORLD_RUN_STACK_STRATEGY.json, for bench_gate.py)")
     args = parser.parse_args()
     if args.monitor:
         return monitor(args)
     rng = np.random.default_rng(args.seed)
     workdir = tempfile.mkdtemp(prefix="bench_phase2_")
-    if args.logs:
-        os.makedirs(args.logs, exist_ok=True)
+    for folder in (args.logs, args.record):
+        if folder:
+            os.makedirs(folder, exist_ok=True)
     try:
         for name in args.worlds:
             world_arg, map_yaml, tokens, world, map_in_world = world_files(
@@ -211,9 +231,11 @@ def main():
             for run in range(args.runs):
                 start = sim_runs.random_start(world, reachable, rng)
                 for stack, strategy in rows:
-                    log = args.logs and os.path.join(args.logs, "%s_%d_%s_%s.log" % (world.name, run, stack, strategy))
+                    stem = "%s_%d_%s_%s" % (world.name, run, stack, strategy)
+                    log = args.logs and os.path.join(args.logs, stem + ".log")
+                    record = args.record and os.path.join(args.record, stem + ".json")
                     result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack,
-                                      args.speed, args.port, workdir, args.time_limit, log)
+                                      args.speed, args.port, workdir, args.time_limit, log, record)
                     result["start"] = start   # in the world frame, to repeat the run
                     results[stack, strategy].append(result)
                     print("%s run %d %s %s: %s" % (world.name, run, stack, strategy, json.dumps(result)),

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Replays the localization gate on recorded phase 2 runs (bench_phase2.py --record DIR).
+
+    bench_gate.py DIR_OR_FILES... [--min-agreement 0.9] [--tolerance 0.05]
+                  [--confirm-distance 1.2] [--confirm-path 3.0]
+
+For every recording it pairs each amcl_pose with the scan of the same stamp,
+scores the scan against the map at the estimate (token_inspector.scan_agreement)
+and feeds the LocalizationGate as the inspector does. Prints per run when the
+gate would pass and how far the passing estimate lies from the truth, and over
+all of amcl's sure estimates the agreement by true error (within 5 cm, 5-20 cm,
+farther), so that a gate can be chosen without rerunning the simulator. The
+replay does not spread the particles again: a run counts from the first global
+localization to its end.
+"""
+import argparse
+import bisect
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+from current_pos.planar import compose, normalize_angle
+from labyrinth_sim.lidar import MOUNT_X, MOUNT_Y
+from map_files.map_io import load_map
+from token_inspector.localizer import LocalizationGate, estimate_from_covariance
+from token_inspector.scan_agreement import ScanAgreement
+
+LIDAR_MOUNT = (MOUNT_X, MOUNT_Y, 0.0)
+LOCALIZED_WITHIN = 0.05            # m, the acceptance's bound on the true error
+BANDS = ((0.0, 0.05), (0.05, 0.20), (0.20, math.inf))
+# s after the recording's first truth before the inspector has spread the particles: it waits
+# for the map, the scan and the services first.
+SPREAD_AFTER = 1.0
+
+
+def truth_at(truth, stamps, stamp):
+    index = min(bisect.bisect_left(stamps, stamp), len(truth) - 1)
+    return truth[index][1]
+
+
+def replay(record, args, agreements_by_band):
+    grid = load_map(record["map"])
+    agreement = ScanAgreement.from_map(grid, args.tolerance)
+    gate = LocalizationGate(min_agreement=args.min_agreement, confirm_distance=args.confirm_distance,
+                            confirm_path=args.confirm_path)
+    gate.start(record["started"] + SPREAD_AFTER)
+    scans = {round(scan[0], 3): scan for scan in record["scan"]}
+    truth = record["truth"]
+    stamps = [t for t, _ in truth]
+    for row in record["amcl_pose"]:
+        estimate = estimate_from_covariance(row[0], row[1:4], row[4:])
+        scan = scans.get(round(row[0], 3))
+        share = None
+        if scan is not None:
+            _, angle_min, increment, range_min, range_max, ranges = scan
+            angles = angle_min + increment * np.arange(len(ranges))
+            share = agreement.fraction(compose(tuple(row[1:4]), LIDAR_MOUNT), ranges, angles,
+                                       range_min, range_max)
+        x, y, yaw = truth_at(truth, stamps, row[0])
+        error = math.hypot(row[1] - x, row[2] - y)
+        if gate.confident(estimate) and share is not None and row[0] > gate.started:
+            for band, (low, high) in enumerate(BANDS):
+                if low <= error < high:
+                    agreements_by_band[band].append(share)
+        if gate.update(estimate, share):
+            return estimate.stamp - record["started"], error, abs(normalize_angle(row[3] - yaw))
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("recordings", nargs="+", help="bench_phase2.py --record folders or their JSON files")
+    parser.add_argument("--min-agreement", type=float, default=0.9)
+    parser.add_argument("--tolerance", type=float, default=0.05, help="m from a beam's end to a wall")
+    parser.add_argument("--confirm-distance", type=float, default=1.2)
+    parser.add_argument("--confirm-path", type=float, default=3.0)
+    args = parser.parse_args()
+    files = []
+    for path in args.recordings:
+        files += sorted(glob.glob(os.path.join(path, "*.json"))) if os.path.isdir(path) else [path]
+    bands = [[] for _ in BANDS]
+    passed = good = 0
+    for path in files:
+        with open(path) as f:
+            record = json.load(f)
+        result = replay(record, args, bands)
+        name = os.path.splitext(os.path.basename(path))[0]
+        if result is None:
+            print("%-40s never passes" % name)
+            continue
+        passed += 1
+        good += result[1] < LOCALIZED_WITHIN
+        print("%-40s passes after %6.1f s, %5.1f cm and %.3f rad from the truth" % (
+            name, result[0], 100.0 * result[1], result[2]))
+    print("passed %d of %d, %d within %.0f cm" % (passed, len(files), good, 100 * LOCALIZED_WITHIN))
+    for (low, high), shares in zip(BANDS, bands):
+        if shares:
+            print("sure estimates %4.0f-%4.0f cm off: %5d, agreement p10 %.2f median %.2f max %.2f" % (
+                100 * low, 100 * high, len(shares), np.percentile(shares, 10), np.median(shares),
+                max(shares)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
