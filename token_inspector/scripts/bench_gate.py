@@ -9,7 +9,9 @@ scores the scan against the map at the estimate (token_inspector.scan_agreement)
 and feeds the LocalizationGate as the inspector does. Prints per run when the
 gate would pass and how far the passing estimate lies from the truth, and over
 all of amcl's sure estimates the agreement by true error (within 5 cm, 5-20 cm,
-farther), so that a gate can be chosen without rerunning the simulator. The
+farther), so that a gate can be chosen without rerunning the simulator, and how
+far from the truth amcl's estimates stay after the gate has passed (median and
+90th percentile: the visit checks rely on them). The
 replay does not spread the particles again: a run counts from the first global
 localization to its end.
 """
@@ -51,7 +53,13 @@ def replay(record, args, agreements_by_band):
     scans = {round(scan[0], 3): scan for scan in record["scan"]}
     truth = record["truth"]
     stamps = [t for t, _ in truth]
+    passed, after = None, []
     for row in record["amcl_pose"]:
+        x, y, yaw = truth_at(truth, stamps, row[0])
+        error = math.hypot(row[1] - x, row[2] - y)
+        if passed is not None:
+            after.append(error)
+            continue
         estimate = estimate_from_covariance(row[0], row[1:4], row[4:])
         scan = scans.get(round(row[0], 3))
         share = None
@@ -60,15 +68,13 @@ def replay(record, args, agreements_by_band):
             angles = angle_min + increment * np.arange(len(ranges))
             share = agreement.fraction(compose(tuple(row[1:4]), LIDAR_MOUNT), ranges, angles,
                                        range_min, range_max)
-        x, y, yaw = truth_at(truth, stamps, row[0])
-        error = math.hypot(row[1] - x, row[2] - y)
         if gate.confident(estimate) and share is not None and row[0] > gate.started:
             for band, (low, high) in enumerate(BANDS):
                 if low <= error < high:
                     agreements_by_band[band].append(share)
         if gate.update(estimate, share):
-            return estimate.stamp - record["started"], error, abs(normalize_angle(row[3] - yaw))
-    return None
+            passed = (estimate.stamp - record["started"], error, abs(normalize_angle(row[3] - yaw)))
+    return passed, after
 
 
 def main():
@@ -87,15 +93,17 @@ def main():
     for path in files:
         with open(path) as f:
             record = json.load(f)
-        result = replay(record, args, bands)
+        result, after = replay(record, args, bands)
         name = os.path.splitext(os.path.basename(path))[0]
         if result is None:
             print("%-40s never passes" % name)
             continue
         passed += 1
         good += result[1] < LOCALIZED_WITHIN
-        print("%-40s passes after %6.1f s, %5.1f cm and %.3f rad from the truth" % (
-            name, result[0], 100.0 * result[1], result[2]))
+        print("%-40s passes after %6.1f s, %5.1f cm and %.3f rad from the truth; then amcl %s" % (
+            name, result[0], 100.0 * result[1], result[2],
+            "median %.1f cm, p90 %.1f cm" % (100 * np.median(after), 100 * np.percentile(after, 90))
+            if after else "-"))
     print("passed %d of %d, %d within %.0f cm" % (passed, len(files), good, 100 * LOCALIZED_WITHIN))
     for (low, high), shares in zip(BANDS, bands):
         if shares:
