@@ -10,7 +10,7 @@ generate_messages(DEPENDENCIES nav_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime nav_msgs)
 
-catkin_install_python(PROGRAMS scripts/amcl_map scripts/inspector scripts/pathfinder scripts/scheduler_server
+catkin_install_python(PROGRAMS scripts/inspector scripts/pathfinder scripts/scheduler_server
   scripts/sim_teleport scripts/bench_tour.py scripts/bench_phase2.py scripts/bench_gate.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch param rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -17,12 +17,7 @@
   <!-- Inside these groups roslaunch resolves only the chosen stack's $(find ...). -->
   <group if="$(eval stack == 'real')">
     <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
-    <!-- amcl reads a grid half a cell off map_server's: it gets the map moved back (scripts/amcl_map). -->
-    <node pkg="token_inspector" type="amcl_map" name="amcl_map"/>
-    <group>
-      <remap from="map" to="amcl_map"/>
-      <include file="$(find turtlebot3_navigation)/launch/amcl.launch"/>
-    </group>
+    <include file="$(find turtlebot3_navigation)/launch/amcl.launch"/>
     <rosparam ns="amcl" command="load" file="$(find token_inspector)/param/amcl.yaml"/>
     <include file="$(find turtlebot3_navigation)/launch/move_base.launch">
       <arg name="model" value="$(arg model)"/>

@@ -38,6 +38,3 @@ max_particles: 10000
 # An update every 10 cm or 0.1 rad: two a second at 0.22 m/s (TurtleBot3: every 20 cm).
 update_min_d: 0.1
 update_min_a: 0.1
-# The map from token_inspector's amcl_map (launch/custom_navigation.launch remaps amcl's map
-# topic to it): map_server's map moved half a cell, where amcl's grid reads it right.
-use_map_topic: true
