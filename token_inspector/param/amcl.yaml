@@ -26,8 +26,8 @@ laser_z_hit: 0.95
 laser_z_rand: 0.05
 # likelihood_field scores a particle by the sum of its beams' likelihoods cubed, so a cloud a few
 # cm off scores nearly as well as one on the robot; likelihood_field_prob multiplies them, as the
-# beam model is meant. Six kidnapped starts on each lab map (with the half-cell map below), sure
-# estimates after the gate, median / 90th percentile of the error:
+# beam model is meant. Six kidnapped starts on each lab map, sure estimates after the gate,
+# median / 90th percentile of the error:
 #   likelihood_field        5token_full 1.7-5.2 / 2.6-6.1 cm, 7token_round 1.6-3.3 / 3.3-4.8 cm
 #   likelihood_field_prob   5token_full 1.3-2.0 / 1.9-2.4 cm, 7token_round 0.6-0.9 / 1.1-1.4 cm
 # and the gate passed after 19-37 s instead of 32-97 s.

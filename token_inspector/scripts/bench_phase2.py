@@ -32,7 +32,7 @@ import numpy as np
 
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from labyrinth_sim.world_map import world_occupancy_map
-from map_files.map_io import load_map, save_map
+from map_files.map_io import centred_origin, load_map, save_map
 from token_detector.token_registry import Token, write_tokens
 from token_inspector import sim_runs
 
@@ -68,7 +68,10 @@ def world_files(name, workdir, phase1_out=None):
         return (name, os.path.join(folder, "saved-map.yaml"), os.path.join(folder, "token_positions.json"),
                 world, world.start)
     stem = os.path.join(workdir, world.name)
-    save_map(stem, world_occupancy_map(world, RESOLUTION))
+    # Written as gmapping writes maps, which is how amcl reads them (map_io.centred_origin).
+    grid = world_occupancy_map(world, RESOLUTION)
+    grid.origin = centred_origin(grid.origin, grid.resolution)
+    save_map(stem, grid)
     tokens = os.path.join(workdir, world.name + "_tokens.json")
     write_tokens(tokens, [Token(t.name, t.x, t.y, 0.0, False) for t in world.tokens])
     return name, stem + ".yaml", tokens, world, IDENTITY

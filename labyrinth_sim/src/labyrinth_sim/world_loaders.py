@@ -27,7 +27,9 @@ Project YAML world schema (lengths in metres, angles in radians)::
       - {name: 0, x: 0.5, y: 0.5}                     # optional size, yaw
     start: {x: 0.3, y: 0.3, yaw: 0.0}                 # required
 
-map_server map: occupied and unknown cells are solid. Tokens come from
+map_server map: occupied and unknown cells are solid, placed as gmapping made
+the map (its origin the centre of cell (0, 0), map_io.corner_of_centred_origin):
+the lab maps and phase 1's are gmapping's, and amcl reads them so. Tokens come from
 ``token_positions.json`` next to the map YAML unless ``tokens_path`` is
 given (a missing default token file means no tokens). The start pose is
 ``start`` if given, else ``World.most_open_pose()``: the free cell farthest
@@ -56,7 +58,7 @@ import yaml
 
 from labyrinth_sim.generator import generate_labyrinth
 from labyrinth_sim.world import TOKEN_SIZE, Token, World, WorldError
-from map_files.map_io import MapError, load_map
+from map_files.map_io import MapError, corner_of_centred_origin, load_map
 from token_detector.token_registry import TokenFileError, read_tokens
 
 DEFAULT_WALL_THICKNESS = 0.05
@@ -233,7 +235,8 @@ def load_map_world(path, tokens_path=None, start=None):
         tokens = load_tokens_json(tokens_path)
     # Unknown cells are solid: the robot never saw them, so it cannot count
     # on driving there.
-    world = World.from_grid(_stem(path), grid.data != 0, grid.resolution, grid.origin, tokens)
+    world = World.from_grid(_stem(path), grid.data != 0, grid.resolution,
+                            corner_of_centred_origin(grid.origin, grid.resolution), tokens)
     world.start = tuple(start) if start is not None else world.most_open_pose()
     world.validate(path, recorded_tokens=True)
     return world

@@ -187,7 +187,8 @@ def test_map_world_without_token_file(tmp_path):
 
 
 def test_map_world_segments_match_cells(tmp_path):
-    # A 4 x 3 free room inside one ring of occupied cells, origin (-1, -2).
+    # A 4 x 3 free room inside one ring of occupied cells; the origin (-1, -2) is the centre of
+    # cell (0, 0), as gmapping writes maps, so the cells' corners lie at -1.25 + 0.5 k, -2.25 + 0.5 k.
     pixels = np.zeros((5, 6), dtype=np.uint8)
     pixels[1:4, 1:5] = 254
     (tmp_path / "m.pgm").write_bytes(b"P5 6 5 255\n" + pixels.tobytes())
@@ -197,10 +198,10 @@ def test_map_world_segments_match_cells(tmp_path):
     # Merged collinear edges: exactly the four sides of the free room, walked
     # clockwise around it so that the solid cells are on the left.
     assert sorted(map(tuple, world.segments.tolist())) == sorted([
-        (-0.5, 0.0, 1.5, 0.0), (1.5, 0.0, 1.5, -1.5), (1.5, -1.5, -0.5, -1.5),
-        (-0.5, -1.5, -0.5, 0.0)])
-    assert world.is_solid(np.array([0.5, -0.75, 0.5]), np.array([-0.75, -0.75, 0.2])).tolist() \
-        == [False, True, True]
+        (-0.75, -0.25, 1.25, -0.25), (1.25, -0.25, 1.25, -1.75), (1.25, -1.75, -0.75, -1.75),
+        (-0.75, -1.75, -0.75, -0.25)])
+    assert world.is_solid(np.array([0.5, -1.0, 0.5, -0.6]), np.array([-0.75, -0.75, -0.1, -1.6])).tolist() \
+        == [False, True, True, False]
 
 
 @pytest.mark.parametrize("content,message", [

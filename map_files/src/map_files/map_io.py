@@ -5,7 +5,7 @@ PGM) with one pixel per cell.  The YAML keys are those map_server requires:
 
     image: NAME.pgm            # relative to the YAML file's folder
     resolution: 0.05           # metres per cell
-    origin: [x, y, yaw]        # pose of the lower-left cell's corner
+    origin: [x, y, yaw]        # pose of the lower-left cell (see below)
     negate: 0
     occupied_thresh: 0.65
     free_thresh: 0.196
@@ -21,8 +21,17 @@ unknown) in a binary P5 PGM, the image's top row being the grid's last row.
 
 The grid is stored as in nav_msgs/OccupancyGrid: ``data[row, col]`` with row
 0 at the bottom (smallest y).
+
+Where the origin lies in the lower-left cell, the ROS nodes disagree:
+map_server's readers (costmap_2d, rviz) take it as the cell's lower-left
+corner, as ``OccupancyMap`` does; slam_gmapping writes, and amcl reads, the
+cell's centre (GMapping's ``map2world`` of cell (0, 0), amcl's ``MAP_WXGX``).
+The robot's maps are gmapping's, so code that must see a map as amcl does
+(the simulator building the walls gmapping saw, the localization gate's scan
+check) reads it through ``corner_of_centred_origin``.
 """
 
+import math
 import os
 
 import numpy as np
@@ -42,6 +51,22 @@ PIXEL_OCCUPIED = 0
 PIXEL_UNKNOWN = 205
 
 
+def corner_of_centred_origin(origin, resolution):
+    """Lower-left corner (x, y, yaw) of cell (0, 0) of a map whose origin is that cell's centre."""
+    x, y, yaw = origin
+    half = 0.5 * resolution
+    c, s = math.cos(yaw), math.sin(yaw)
+    return (x - half * (c - s), y - half * (s + c), yaw)
+
+
+def centred_origin(corner, resolution):
+    """The origin gmapping would write for a map whose cell (0, 0) has this lower-left corner."""
+    x, y, yaw = corner
+    half = 0.5 * resolution
+    c, s = math.cos(yaw), math.sin(yaw)
+    return (x + half * (c - s), y + half * (s + c), yaw)
+
+
 class MapError(Exception):
     """A map file is missing or malformed; the message names file and problem."""
 
@@ -52,7 +77,8 @@ class OccupancyMap(object):
     data: int8 array (rows, cols), row 0 at the bottom; 100 occupied,
           0 free, -1 unknown (1..99 possible in scale mode).
     resolution: metres per cell.
-    origin: (x, y, yaw) of the lower-left corner of cell (0, 0).
+    origin: (x, y, yaw) of the lower-left corner of cell (0, 0) (a gmapping
+        map's file gives that cell's centre: corner_of_centred_origin).
     """
 
     def __init__(self, data, resolution, origin=(0.0, 0.0, 0.0)):

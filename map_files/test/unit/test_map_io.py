@@ -1,11 +1,13 @@
 """map_server file format: reading real lab maps, map_saver output, bad files."""
 
+import math
 import os
 
 import numpy as np
 import pytest
 
-from map_files.map_io import MapError, OccupancyMap, load_map, read_pgm, save_map
+from map_files.map_io import (MapError, OccupancyMap, centred_origin, corner_of_centred_origin, load_map,
+                              read_pgm, save_map)
 
 LAB_MAPS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "maps", "lab")
 REAL_MAPS = [os.path.join(LAB_MAPS, name, "saved-map.yaml") for name in ("5token_full", "7token_round")]
@@ -166,3 +168,14 @@ def test_truncated_pgm(tmp_path):
     (tmp_path / "m.pgm").write_bytes(b"P5\n4 4\n255\n" + b"\0" * 5)
     with pytest.raises(MapError, match="truncated"):
         load_map(path)
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.7, -2.0])
+def test_a_centred_origin_lies_half_a_cell_into_cell_0_along_the_map_axes(yaw):
+    corner = (1.0, -2.0, yaw)
+    centre = centred_origin(corner, 0.05)
+    # The centre is half a cell along the map's x and y axes from the corner.
+    along_x = (centre[0] - corner[0]) * math.cos(yaw) + (centre[1] - corner[1]) * math.sin(yaw)
+    along_y = -(centre[0] - corner[0]) * math.sin(yaw) + (centre[1] - corner[1]) * math.cos(yaw)
+    assert (along_x, along_y, centre[2]) == pytest.approx((0.025, 0.025, yaw))
+    assert corner_of_centred_origin(centre, 0.05) == pytest.approx(corner)

@@ -216,10 +216,12 @@ def drive_wall_follower_runner(world, pose, goal, duration=60.0, control_period=
 
 
 @pytest.mark.parametrize("pose", [
-    (0.535, -0.240, -2.857),   # where the 5token_full run pressed into the wall for 1128 steps
-    (0.344, -0.246, -1.080),
-    (0.161, -0.249, -2.364),
-    (0.714, 0.439, 0.230),
+    # Recorded when the simulator placed the map's walls half a cell (2.5 cm) up and right of
+    # where gmapping saw them: moved with the walls, so they stand as near to them as then.
+    (0.510, -0.265, -2.857),   # where the 5token_full run pressed into the wall for 1128 steps
+    (0.319, -0.271, -1.080),
+    (0.136, -0.274, -2.364),
+    (0.689, 0.414, 0.230),
 ])
 def test_wall_follower_runner_from_beside_a_wall_reaches_the_token_without_contact(pose):
     # Starts 1-3 cm from a wall, as after a move_base abort: turning on the spot towards the goal,
