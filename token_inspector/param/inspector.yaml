@@ -22,7 +22,7 @@ base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looke
 # MoveBaseRunner
 robot_radius: 0.105           # m; a token nearer a wall of the map than this is approached beside it
 snap_radius: 0.25             # m; farthest that approach point may lie from the token
-reach_distance: 0.04          # m, move_base feedback pose this near the token = reached
+reach_distance: 0.025         # m, move_base feedback pose this near the token = reached (token_extent's margin)
 max_failures: 10              # (seed) consecutive move_base failures before the WallFollowerRunner
 recovery_time: 12.0           # (seed) s of wall following after a move_base failure
 
@@ -35,7 +35,9 @@ align_tolerance: 0.15         # rad, TurnTowardsGoal is done within this of the 
 goal_near: 0.5                # m, a goal this near, ahead and clear is driven to straight
 
 # Visit: the robot stands on the token.
-token_extent: 0.05            # m, base within this of the centre (half a 10 cm token)
+# m, base within this of the centre by the localized pose: half a 10 cm token less amcl's error.
+# With 0.05, amcl 1-2 cm off put the true base 5.6 cm from the centre, off the paper (5token_full).
+token_extent: 0.03
 pixy_match: 0.10              # m, Pixy view centre within this of the goal = the goal token
 pixy_forward: 0.09            # m, Pixy view centre ahead of base_footprint
 max_pose_age: 0.2             # s; an older pose_tf (or move_base feedback) judges no visit

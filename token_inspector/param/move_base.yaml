@@ -12,3 +12,7 @@ local_costmap:
   inflation_radius: 1.0          # (seed)
   cost_scaling_factor: 40.0      # (seed)
   footprint: [[-0.087, -0.057], [-0.087, 0.057], [0.025, 0.092], [0.025, -0.092]]   # (seed)
+# move_base's goal is the token; it must not stop before the inspector's base check
+# (inspector.yaml token_extent 0.03) counts the robot on it (TurtleBot3: 0.05).
+DWAPlannerROS:
+  xy_goal_tolerance: 0.025
