@@ -8,7 +8,7 @@
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
-  <arg name="stack" default="stand_ins" doc="stand_ins (the simulator's default until the real amcl passes phase 2 here, see token_inspector/README.md) or real: the upstream gmapping, map_server, amcl and move_base"/>
+  <arg name="stack" default="real" doc="real: the upstream gmapping, map_server, amcl and move_base, as on the robot; stand_ins: the workspace's stand-ins of them"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>

@@ -196,7 +196,7 @@ def main():
     parser.add_argument("--runs", type=int, default=10, help="random starts per world")
     parser.add_argument("--worlds", nargs="+", default=["small", "lab", "loop", "island"] + LAB_MAPS,
                         help="shipped worlds, random:N, or map_server yaml files (their own world)")
-    parser.add_argument("--stacks", nargs="+", default=["stand_ins"], choices=STACKS,
+    parser.add_argument("--stacks", nargs="+", default=["real"], choices=STACKS,
                         help="navigation stacks to run on: the real map_server, amcl and move_base, "
                         "or the workspace's stand-ins")
     parser.add_argument("--strategies", nargs="+", default=list(STRATEGIES), choices=STRATEGIES,

@@ -36,8 +36,7 @@ STOP_GRACE = 30.0    # wall s for roslaunch to stop its nodes after SIGINT
 # The navigation a phase runs on: the real gmapping, map_server, amcl and move_base, or the
 # workspace's stand-ins of them (sim_phase1.launch and sim_phase2.launch's stack argument).
 STACKS = ('real', 'stand_ins')
-# The simulator's default until the real amcl passes phase 2's acceptance (token_inspector/README.md).
-DEFAULT_STACK = 'stand_ins'
+DEFAULT_STACK = 'real'
 
 
 def free_port():
