@@ -8,7 +8,7 @@ controller_patience: 3.0      # s blocked before replanning around the scan, the
 oscillation_timeout: 10.0     # s without moving oscillation_distance counts as blocked
 oscillation_distance: 0.1     # m
 goal_timeout: 300.0           # s; 0 disables
-xy_goal_tolerance: 0.025      # m, as token_inspector/param/move_base.yaml gives the real DWA planner
+xy_goal_tolerance: 0.05       # m
 yaw_goal_tolerance: 0.17      # rad (~10 deg)
 max_vel_x: 0.22               # m/s, Burger
 max_vel_theta: 2.84           # rad/s, Burger
