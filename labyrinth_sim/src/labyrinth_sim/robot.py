@@ -1,4 +1,4 @@
-"""TurtleBot3 Burger differential drive, wall contact and wheel odometry.
+"""TurtleBot3 Burger differential drive, wall contact and odometry.
 
 Kinematics: two wheels of radius 0.033 m, 0.160 m apart; base_footprint
 lies midway between them on the floor.
@@ -18,11 +18,16 @@ Contact: the footprint (see world.BURGER_RADIUS) never overlaps a wall. A
 motion that would overlap is cut at contact (found by bisection), the
 robot's speeds drop to zero and the step reports a bump.
 
-Odometry integrates what wheel encoders would report: each wheel's true
-travel times a fixed per-wheel scale error (tyre radius differences), plus
-gaussian noise whose variance grows with the distance that wheel rolled,
-so the error is independent of the step size. The odometry pose therefore
-drifts away from the true pose as the real one does.
+Odometry is built as the Burger's OpenCR firmware builds it: the distance
+from the wheel encoders, the heading from the IMU (turtlebot3_core's
+calcOdometry takes theta from the IMU's orientation; the wheels' difference
+is not used). The encoders report each wheel's true travel times a fixed
+per-wheel scale error (tyre radius differences), plus gaussian noise whose
+variance grows with the distance that wheel rolled; the gyro, the true
+rotation times a fixed scale error plus a fixed residual bias and angle
+random walk. Both errors are independent of the step size. The odometry
+pose therefore drifts away from the true pose as the real one does: in
+distance with the metres rolled, in heading with time and turning.
 """
 
 import math
@@ -70,23 +75,32 @@ def integrate_pose(pose, distance, rotation):
 
 
 class OdometryDrift(object):
-    """Per-wheel encoder errors: fixed scale errors plus distance noise.
+    """Errors of the encoders (distance) and of the IMU's gyro (heading).
 
     scale_std: standard deviation of each wheel's scale error (drawn once).
     noise_std: metres of noise per sqrt(metre) rolled, per wheel.
-    The defaults (0.5 % scale, 2 mm/sqrt(m)) give a few degrees of heading
-    drift per metre, like the real Burger on a smooth floor.
+    gyro_scale_std: standard deviation of the gyro's scale error (drawn once).
+    gyro_bias_std: standard deviation of the gyro's bias left after the
+        firmware's start-up calibration, rad/s (drawn once).
+    gyro_noise_std: angle random walk, rad per sqrt(second).
+    The defaults: 0.5 % wheel scale and 2 mm/sqrt(m); the MPU-9250's noise
+    density (0.01 deg/s/sqrt(Hz)) for the random walk and for the residual
+    bias, and 1 % gyro scale error (the datasheet allows 3 %).
     """
 
-    def __init__(self, scale_std=0.005, noise_std=0.002, seed=0):
+    def __init__(self, scale_std=0.005, noise_std=0.002, seed=0, gyro_scale_std=0.01,
+                 gyro_bias_std=1.75e-4, gyro_noise_std=1.75e-4):
         self.rng = np.random.RandomState(seed)
         self.left_scale = 1.0 + self.rng.normal(0.0, scale_std)
         self.right_scale = 1.0 + self.rng.normal(0.0, scale_std)
         self.noise_std = float(noise_std)
+        self.gyro_scale = 1.0 + self.rng.normal(0.0, gyro_scale_std)
+        self.gyro_bias = self.rng.normal(0.0, gyro_bias_std)
+        self.gyro_noise_std = float(gyro_noise_std)
 
     @classmethod
     def perfect(cls):
-        return cls(scale_std=0.0, noise_std=0.0)
+        return cls(scale_std=0.0, noise_std=0.0, gyro_scale_std=0.0, gyro_bias_std=0.0, gyro_noise_std=0.0)
 
     def measure(self, left, right):
         """Encoder readings for true wheel travels left, right (metres)."""
@@ -96,6 +110,13 @@ class OdometryDrift(object):
             measured_left += self.rng.normal(0.0, self.noise_std * math.sqrt(abs(left)))
             measured_right += self.rng.normal(0.0, self.noise_std * math.sqrt(abs(right)))
         return measured_left, measured_right
+
+    def turn(self, rotation, dt):
+        """The IMU's heading change for a true rotation (rad) during dt seconds."""
+        measured = rotation * self.gyro_scale + self.gyro_bias * dt
+        if self.gyro_noise_std > 0.0:
+            measured += self.rng.normal(0.0, self.gyro_noise_std * math.sqrt(dt))
+        return measured
 
 
 class Robot(object):
@@ -151,7 +172,7 @@ class Robot(object):
                 fraction * (distance - rotation * WHEEL_SEPARATION / 2.0),
                 fraction * (distance + rotation * WHEEL_SEPARATION / 2.0))
             measured_distance = 0.5 * (left + right)
-            measured_rotation = (right - left) / WHEEL_SEPARATION
+            measured_rotation = self.drift.turn(fraction * rotation, h)
             self.odom_pose = integrate_pose(self.odom_pose, measured_distance, measured_rotation)
             odom_distance += measured_distance
             odom_rotation += measured_rotation

@@ -141,16 +141,27 @@ def test_perfect_odometry_matches_the_true_motion():
     assert robot.odom_pose == pytest.approx(in_start_frame(robot, start), abs=1e-9)
 
 
-def test_wheel_scale_errors_bend_a_straight_line():
-    drift = OdometryDrift(scale_std=0.0, noise_std=0.0)
-    drift.left_scale, drift.right_scale = 0.99, 1.01
+def test_wheel_scale_errors_scale_the_distance_but_leave_the_heading_to_the_imu():
+    drift = OdometryDrift.perfect()
+    drift.left_scale, drift.right_scale = 0.99, 1.03
     robot = Robot(room(), pose=(0.5, 2.0, 0.0), drift=drift)
     drive(robot, 0.2, 0.0, 5.0)
     travelled = robot.pose[0] - 0.5
-    # Mean scale 1.0 keeps the distance; the difference turns the odom heading.
-    heading = (1.01 - 0.99) * travelled / WHEEL_SEPARATION
-    assert robot.odom_pose[2] == pytest.approx(heading, rel=1e-6)
-    assert math.hypot(*robot.odom_pose[:2]) == pytest.approx(travelled, rel=1e-3)
+    # The firmware's heading is the IMU's: unequal wheels do not bend the line.
+    assert robot.odom_pose[2] == pytest.approx(0.0, abs=1e-12)
+    assert robot.odom_pose[0] == pytest.approx(1.01 * travelled, rel=1e-9)
+
+
+def test_gyro_bias_turns_the_heading_with_time_and_its_scale_with_the_turn():
+    drift = OdometryDrift.perfect()
+    drift.gyro_bias = 0.001
+    robot = Robot(room(), pose=(0.8, 0.8, 0.0), drift=drift)
+    drive(robot, 0.0, 0.0, 10.0)
+    assert robot.odom_pose[2] == pytest.approx(0.001 * 10.0, rel=1e-6)
+    drift.gyro_bias, drift.gyro_scale = 0.0, 1.02
+    before = robot.odom_pose[2]
+    drive(robot, 0.0, 1.0, 1.0)
+    assert robot.odom_pose[2] - before == pytest.approx(1.02 * robot.pose[2], rel=1e-6)
 
 
 def test_odometry_noise_grows_with_distance_as_modelled():

@@ -38,7 +38,9 @@ def test_readings_carry_their_data(world):
     assert readings['camera'].data[:2] == b'\xff\xd8'  # a JPEG
     assert len(readings['scan'].data) == 360
     odom_pose, odom_twist = readings['odom'].data
-    assert odom_pose == pytest.approx((0.0, 0.0, 0.0))  # the robot stands at its start
+    # The robot stands at its start; only the gyro's bias and noise turn its heading.
+    assert odom_pose[:2] == pytest.approx((0.0, 0.0))
+    assert abs(odom_pose[2]) < 1e-3
     assert readings['truth'].data == pytest.approx(world.start)
 
 
