@@ -31,7 +31,7 @@ import rospkg
 
 from labyrinth_sim.world import WorldError
 from token_mission.report import ReportError
-from token_mission.sim_run import DEFAULT_STACK, STACKS, MissionError, run_mission
+from token_mission.sim_run import STACKS, MissionError, run_mission
 
 COLUMNS = ('world', 'stack', 'p1 found', 'err med/max cm', 'p1 s', 'lost m', 'p2 loc s', 'visited', 'tour ratio',
            'bumps', 'gap cm', 'mission s', 'wall s')
@@ -74,7 +74,7 @@ def main():
     parser.add_argument('--options', nargs='*', default=['', 'rooms', 'angled'],
                         help='options of the generated labyrinths, each a set of rows (random:N:OPTION; '
                         "'' for the plain ones)")
-    parser.add_argument('--stacks', nargs='+', default=[DEFAULT_STACK], choices=STACKS,
+    parser.add_argument('--stacks', nargs='+', default=list(STACKS), choices=STACKS,
                         help="navigation: the real gmapping, amcl, move_base and map_server, or the workspace's stand-ins")
     parser.add_argument('--speed', type=float, default=4.0, help='simulation speed (times real time)')
     parser.add_argument('--seed', type=int, default=0, help="seed of the simulator's noise and the kidnapped start")
