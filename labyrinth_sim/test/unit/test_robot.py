@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from labyrinth_sim.robot import (ANGULAR_ACCEL, COMMAND_TIMEOUT, LINEAR_ACCEL, MAX_ANGULAR,
-                                 MAX_LINEAR, WHEEL_SEPARATION, OdometryDrift, Robot)
+                                 MAX_LINEAR, OdometryDrift, Robot)
 from labyrinth_sim.world import BURGER_CENTRE_OFFSET, BURGER_RADIUS, World
 
 
