@@ -15,7 +15,7 @@ once all of these hold:
   and the off-diagonal terms say nothing about how sure amcl is;
 - beyond the seed: the estimate has come ``confirm_distance`` metres
   (straight line) from where it was first sure, or ``confirm_path``
-  metres along its way, with the scan of every estimate on the way fitting
+  metres along its way (measured between points ``PATH_STEP`` apart), with the scan of every estimate on the way fitting
   the map there (a share of at least ``min_agreement``, see
   token_inspector.scan_agreement). A tight cloud in a look-alike place
   fits its first scans, but not those a few metres on. The path alone is
@@ -47,6 +47,11 @@ COVARIANCE_X, COVARIANCE_Y, COVARIANCE_YAW = 0, 7, 35
 # moved: amcl updates every 0.2 m or so (turtlebot3's update_min_d) and a recovery or a
 # re-converged cloud moves the mean farther.
 MAX_STEP = 0.5
+# m between the points the way is measured over. amcl's mean jitters by a cm or two at every
+# update, five a second while the robot turns in place, and summed step by step that jitter
+# alone made 3 m of way in 36 s in a dead end (lab mission, phase 1's gmapping map: the gate
+# passed a look-alike place 2.3 m off).
+PATH_STEP = 0.1
 
 Estimate = namedtuple("Estimate", "stamp x y yaw var_x var_y var_yaw")
 Estimate.__doc__ = """One amcl_pose: stamp (s), pose in the map frame, variances of x, y (m^2), yaw (rad^2)."""
@@ -87,7 +92,8 @@ class LocalizationGate(object):
         self.confirm_distance = float(confirm_distance)
         self.confirm_path = float(confirm_path)
         self.started = None
-        self.confirming = None  # (first Estimate, latest Estimate, m along) of the confirming stretch
+        # (first Estimate, latest Estimate, latest point of the way, m along) of the confirming stretch
+        self.confirming = None
         self.localized = None   # the Estimate that passed the gate
 
     def start(self, now):
@@ -122,17 +128,19 @@ class LocalizationGate(object):
             self.confirming = None
             return False
         if self.confirming is not None:
-            first, latest, along = self.confirming
-            step = math.hypot(estimate.x - latest.x, estimate.y - latest.y)
-            if step > MAX_STEP:
+            first, latest, waypoint, along = self.confirming
+            if math.hypot(estimate.x - latest.x, estimate.y - latest.y) > MAX_STEP:
                 self.confirming = None   # the cloud jumped
         if self.confirming is None:
             if not self.confident(estimate):
                 return False
-            first, along = estimate, 0.0
+            first, waypoint, along = estimate, estimate, 0.0
         else:
-            along += step                # unsure for a moment: the way still counts
-        self.confirming = (first, estimate, along)
+            # Unsure for a moment: the way still counts.
+            step = math.hypot(estimate.x - waypoint.x, estimate.y - waypoint.y)
+            if step >= PATH_STEP:
+                waypoint, along = estimate, along + step
+        self.confirming = (first, estimate, waypoint, along)
         straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
         if self.confident(estimate) and (straight >= self.confirm_distance or along >= self.confirm_path):
             self.localized = estimate

@@ -136,4 +136,24 @@ def test_shuttling_counts_along_the_path_only():
     for stamp, x in enumerate((0.0, 0.4, 0.8, 0.4, 0.0, 0.4, 0.8, 0.4), start=1):
         assert not gate.update(estimate(stamp, x=x), 0.97)   # 2.8 m along, never 1 m away
     assert gate.update(estimate(9.0, x=0.0), 0.97)
-    assert gate.confirming[2] == pytest.approx(3.2)
+    assert gate.confirming[3] == pytest.approx(3.2)
+
+
+def test_jitter_in_place_makes_no_way():
+    """A robot turning in a dead end: amcl's mean jitters 2 cm at every update and goes nowhere."""
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate.start(0.0)
+    for stamp in range(1, 400):
+        jitter = 0.02 * math.cos(2.4 * stamp)
+        assert not gate.update(estimate(float(stamp), x=1.0 + jitter), 0.97)
+    assert gate.confirming[3] == 0.0
+
+
+def test_small_steps_add_up_to_the_way():
+    """Estimates 4 cm apart along a wall: the way is measured between points 0.1 m apart."""
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=10.0, confirm_path=3.0)
+    gate.start(0.0)
+    xs = [0.04 * i for i in range(76)]     # 3.0 m
+    for stamp, x in enumerate(xs[:-4], start=1):
+        assert not gate.update(estimate(float(stamp), x=x), 0.97)
+    assert gate.update(estimate(100.0, x=3.04), 0.97)
