@@ -14,7 +14,7 @@ Command handling, as on the real robot:
   planner's defaults): a planner tuned for the real robot then sees the
   response it expects, full linear speed in about 0.1 s.
 
-Contact: the footprint (see world.BURGER_RADIUS) never overlaps a wall. A
+Contact: the footprint (world.BURGER_BOXES, the body and wheels) never overlaps a wall. A
 motion that would overlap is cut at contact (found by bisection), the
 robot's speeds drop to zero and the step reports a bump.
 

@@ -25,14 +25,21 @@ TOKEN_SPACING = 0.20         # lab rule: tokens at least 20 cm apart
 TOKEN_WALL_CLEARANCE = 0.15  # lab rule: tokens at least 15 cm from a wall
 DEFAULT_WALL_HEIGHT = 0.20
 
-# TurtleBot3 Burger footprint as a circle: the URDF body box is 0.14 x 0.14 m
-# centred 32 mm behind base_footprint (the wheel axle), with the wheels at
-# +-0.089 m; a 0.105 m circle around that centre covers body and wheels to
-# within a few mm, and matches the 0.105 m robot_radius of the Burger
-# navigation configuration. A circle makes turning on the spot a pure
-# rotation about its own centre, so collision checks stay one distance query.
-BURGER_RADIUS = 0.105
-BURGER_CENTRE_OFFSET = -0.032   # x of the circle centre in base_footprint
+# TurtleBot3 Burger footprint from its URDF, in base_footprint (the wheel axle): the body box
+# of 0.14 x 0.14 m centred 32 mm behind the axle, and the wheels (radius 0.033 m) out to
+# +-0.089 m beside it, each as (x_min, x_max, y_min, y_max). The body ends 3.8 cm ahead of the
+# axle: a circle around the body's centre that holds the wheels would reach 7.3 cm ahead, and
+# kept the robot off wall ends that the real one passes (and that move_base's footprint,
+# whose front is 2.5 cm ahead, plans past).
+BURGER_BOXES = ((-0.102, 0.038, -0.070, 0.070), (-0.033, 0.033, -0.089, 0.089))
+BURGER_CENTRE_OFFSET = -0.032   # x of the body's centre in base_footprint
+# Radius of the circle around the body's centre that holds the whole footprint.
+BURGER_RADIUS = max(math.hypot(x - BURGER_CENTRE_OFFSET, y) for x0, x1, y0, y1 in BURGER_BOXES
+                    for x in (x0, x1) for y in (y0, y1))
+
+# Radius of the circle around the body's centre that the footprint holds (the body's half width).
+BURGER_INNER_RADIUS = 0.070
+OUTLINE_STEP = 0.005      # m between the footprint outline's points that gaps are measured from
 
 RASTER_RESOLUTION = 0.01  # occupancy raster for box worlds, metres per cell
 NEARBY_RADIUS = 0.5       # walls cached around the robot for contact checks
@@ -181,6 +188,39 @@ def point_segment_distances(xs, ys, segments):
     return np.hypot(px - (ax + t * ex), py - (ay + t * ey))
 
 
+def footprint_outline(step=OUTLINE_STEP):
+    """Points (M, 2) along the outlines of BURGER_BOXES, in base_footprint."""
+    points = []
+    for x0, x1, y0, y1 in BURGER_BOXES:
+        corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)]
+        for (ax, ay), (bx, by) in zip(corners, corners[1:]):
+            n = max(1, int(math.ceil(math.hypot(bx - ax, by - ay) / step)))
+            t = np.arange(n) / n
+            points.append(np.column_stack((ax + t * (bx - ax), ay + t * (by - ay))))
+    return np.vstack(points)
+
+
+def segments_cross_box(segments, box):
+    """Which segments (N, 4) touch the axis-aligned box (x_min, x_max, y_min, y_max)?
+
+    Liang-Barsky clipping: the segment's parameter interval inside each slab of the box.
+    """
+    ax, ay, bx, by = (segments[:, i] for i in range(4))
+    x_min, x_max, y_min, y_max = box
+    dx, dy = bx - ax, by - ay
+    enter = np.zeros(len(segments))
+    leave = np.ones(len(segments))
+    touching = np.ones(len(segments), dtype=bool)
+    for p, q in ((-dx, ax - x_min), (dx, x_max - ax), (-dy, ay - y_min), (dy, y_max - ay)):
+        parallel = p == 0.0
+        touching &= ~(parallel & (q < 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
+        enter = np.where(p < 0.0, np.maximum(enter, t), enter)
+        leave = np.where(p > 0.0, np.minimum(leave, t), leave)
+    return touching & (enter <= leave)
+
+
 class World(object):
     """A 2D labyrinth: walls, tokens, start pose and fast spatial queries.
 
@@ -316,7 +356,37 @@ class World(object):
         if self._solid[rows[0], cols[0]]:
             return True
         nearby = self._segments_near(cx, cy)
-        return len(nearby) > 0 and point_segment_distances([cx], [cy], nearby).min() < BURGER_RADIUS
+        if not len(nearby):
+            return False
+        # The segments in base_footprint, where the footprint's boxes are axis-aligned.
+        c, s = math.cos(yaw), math.sin(yaw)
+        local = np.empty_like(nearby)
+        for i in (0, 2):
+            ex, ey = nearby[:, i] - x, nearby[:, i + 1] - y
+            local[:, i], local[:, i + 1] = c * ex + s * ey, -s * ex + c * ey
+        return any(segments_cross_box(local, box).any() for box in BURGER_BOXES)
+
+    def footprint_gap(self, poses):
+        """Smallest gap (m) between the footprint and a wall over base_footprint poses (N, 3).
+
+        Measured from points along the boxes' outlines (OUTLINE_STEP apart), for the poses
+        whose body centre is near enough a wall that one of them can be the closest.
+        """
+        poses = np.asarray(poses, dtype=float).reshape(-1, 3)
+        x, y, yaw = poses.T
+        cx, cy = x + BURGER_CENTRE_OFFSET * np.cos(yaw), y + BURGER_CENTRE_OFFSET * np.sin(yaw)
+        centre = self.distance_to_walls(cx, cy)
+        # Each pose's gap lies between these two: only poses whose lower bound is below the
+        # best upper bound can be the closest.
+        candidates = np.flatnonzero(centre - BURGER_RADIUS <= (centre - BURGER_INNER_RADIUS).min())
+        outline = footprint_outline()
+        best = np.inf
+        for chunk in np.array_split(candidates, max(1, len(candidates) // 20)):
+            c, s = np.cos(yaw[chunk])[:, None], np.sin(yaw[chunk])[:, None]
+            px = x[chunk][:, None] + c * outline[:, 0] - s * outline[:, 1]
+            py = y[chunk][:, None] + s * outline[:, 0] + c * outline[:, 1]
+            best = min(best, float(self.distance_to_walls(px.ravel(), py.ravel()).min()))
+        return best
 
     def _segments_near(self, x, y):
         """Segments that can touch a footprint centred at (x, y), cached.

@@ -101,13 +101,12 @@ def test_full_speed_into_a_wall_stops_at_contact(heading_deg):
     for _ in range(60):
         robot.command(MAX_LINEAR, 0.0)
         bumped |= robot.step(0.1)   # big steps: the robot substeps internally
-        centre = (robot.pose[0] + BURGER_CENTRE_OFFSET * math.cos(robot.pose[2]),
-                  robot.pose[1] + BURGER_CENTRE_OFFSET * math.sin(robot.pose[2]))
-        clearance = world.distance_to_walls(np.array([centre[0]]), np.array([centre[1]]))[0]
-        assert clearance >= BURGER_RADIUS
-        assert 0.0 < centre[0] < 1.6 and 0.0 < centre[1] < 1.6
+        x, y, heading = robot.pose
+        assert not world.footprint_collides(x, y, heading)
+        assert 0.0 < x < 1.6 and 0.0 < y < 1.6
     assert bumped and robot.bumps > 0
-    assert clearance == pytest.approx(BURGER_RADIUS, abs=0.001)   # in contact, not short of it
+    # In contact, not short of it: 2 mm further on, the footprint overlaps the wall.
+    assert world.footprint_collides(x + 0.002 * math.cos(heading), y + 0.002 * math.sin(heading), heading)
     assert robot.pose[2] == pytest.approx(math.atan2(math.sin(yaw), math.cos(yaw)))
 
 

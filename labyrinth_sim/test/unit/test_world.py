@@ -1,9 +1,10 @@
 """World geometry: union boundaries of boxes, grid segments, point queries."""
+import math
 
 import numpy as np
 import pytest
 
-from labyrinth_sim.world import (BURGER_RADIUS, Token, World, WorldError, boxes_to_segments,
+from labyrinth_sim.world import (Token, World, WorldError, boxes_to_segments,
                                  grid_to_segments)
 
 
@@ -70,12 +71,29 @@ def test_is_solid_is_vectorised_and_outside_is_solid():
 def test_distance_to_walls_and_footprint():
     world = World.from_boxes("w", [(0.0, 0.0, 0.1, 2.0, 0.0), (2.0, 0.0, 0.1, 2.0, 0.0)])
     assert world.distance_to_walls(np.array([1.0]), np.array([0.0]))[0] == pytest.approx(0.95)
-    # The footprint circle is centred 0.032 m behind base_footprint.
-    x_contact = 0.05 + BURGER_RADIUS + 0.032
+    # The body ends 0.102 m behind base_footprint and 0.038 m ahead of it.
+    x_contact = 0.05 + 0.102
     assert not world.footprint_collides(x_contact + 0.002, 0.0, 0.0)
     assert world.footprint_collides(x_contact - 0.002, 0.0, 0.0)
     # Turned around, the same base_footprint position is 6.4 cm further from the wall.
-    assert not world.footprint_collides(x_contact - 0.06, 0.0, np.pi)
+    assert not world.footprint_collides(x_contact - 0.062, 0.0, np.pi)
+    assert world.footprint_collides(x_contact - 0.066, 0.0, np.pi)
+
+
+def test_footprint_is_the_burgers_body_and_wheels_not_a_circle():
+    room = [(0.0, -1.0, 2.0, 0.02, 0.0), (0.0, 2.0, 2.0, 0.02, 0.0),
+            (-1.0, 0.5, 0.02, 3.0, 0.0), (1.0, 0.5, 0.02, 3.0, 0.0)]
+    world = World.from_boxes("tip", room + [(0.0, 1.0, 0.1, 1.0, 0.0)])   # x -0.05..0.05, y 0.5..1.5
+    # Facing the wall's end: the body ends 3.8 cm ahead of the axle. A circle around the
+    # body's centre holding the wheels would touch the end from 7.3 cm away.
+    assert not world.footprint_collides(0.0, 0.5 - 0.045, math.pi / 2)
+    assert world.footprint_collides(0.0, 0.5 - 0.035, math.pi / 2)
+    # Beside the wall, facing along it: the wheels reach 8.9 cm to the side.
+    assert world.footprint_collides(0.05 + 0.085, 1.0, math.pi / 2)
+    assert not world.footprint_collides(0.05 + 0.093, 1.0, math.pi / 2)
+    # Backing onto the wall's end: the body reaches 10.2 cm behind the axle.
+    assert world.footprint_collides(0.0, 0.5 - 0.098, -math.pi / 2)
+    assert not world.footprint_collides(0.0, 0.5 - 0.106, -math.pi / 2)
 
 
 def test_validate_accepts_token_exactly_at_limits():

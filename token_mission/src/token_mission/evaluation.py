@@ -20,7 +20,6 @@ from collections import namedtuple
 import numpy as np
 
 from current_pos.planar import compose, inverse
-from labyrinth_sim.world import BURGER_CENTRE_OFFSET, BURGER_RADIUS
 from token_detector.token_registry import DUPLICATE_DISTANCE
 
 # A found token farther than this from every true token marks nothing real:
@@ -165,9 +164,7 @@ def closest_to_walls(world, trajectory):
     """
     if not len(trajectory):
         return None
-    _, x, y, yaw = np.asarray(trajectory, dtype=float).T
-    centres_x, centres_y = x + BURGER_CENTRE_OFFSET * np.cos(yaw), y + BURGER_CENTRE_OFFSET * np.sin(yaw)
-    return float(world.distance_to_walls(centres_x, centres_y).min()) - BURGER_RADIUS
+    return world.footprint_gap(np.asarray(trajectory, dtype=float)[:, 1:4])
 
 
 def stopped_by_itself(events):

@@ -93,12 +93,16 @@ def test_run_metrics_of_a_recorded_phase_1():
 
 
 def test_the_closest_approach_is_the_footprint_gap_to_the_nearest_wall():
-    # A wall face at x = 1.0; the footprint circle (r 0.105) sits 3.2 cm behind base_footprint.
+    # A wall face at x = 1.0; the Burger's body ends 3.8 cm ahead of base_footprint, 10.2 cm behind.
     world = World.from_boxes("wall", [(1.05, 0.0, 0.1, 2.0, 0.0)], start=(0.0, 0.0, 0.0))
     facing_it = [[0.0, 0.5, 0.0, 0.0], [1.0, 0.8, 0.0, 0.0]]
-    assert closest_to_walls(world, facing_it) == pytest.approx(1.0 - (0.8 - 0.032) - 0.105)
+    assert closest_to_walls(world, facing_it) == pytest.approx(1.0 - 0.8 - 0.038)
     backing_onto_it = [[0.0, 0.8, 0.0, math.pi]]
-    assert closest_to_walls(world, backing_onto_it) == pytest.approx(1.0 - (0.8 + 0.032) - 0.105)
+    assert closest_to_walls(world, backing_onto_it) == pytest.approx(1.0 - 0.8 - 0.102)
+    # Turned 45 degrees, the front of a wheel (3.3 cm ahead, 8.9 cm out) comes closest.
+    corner = (0.033 + 0.089) * math.cos(math.pi / 4)
+    turned = [[0.0, 0.8, 0.0, math.pi / 4]]
+    assert closest_to_walls(world, turned) == pytest.approx(1.0 - 0.8 - corner, abs=1e-3)
     assert closest_to_walls(world, []) is None
 
 
