@@ -14,8 +14,14 @@ max_var_yaw: 0.007            # (seed) rad^2, covariance[35]
 # along, passed a look-alike place 1.1 m off. confirm_distance 0: the seed's gate.
 min_scan_agreement: 0.9       # share of the scan's beams ending within the tolerance of a wall
 scan_agreement_tolerance: 0.05  # m from a beam's end point to the map's nearest wall face
-confirm_distance: 1.2         # m, straight line from the first sure estimate
+# On phase 1's gmapping map of the lab world a look-alike kept fitting for 1.25 m straight, round
+# a dead end; with 2.0 the right estimates passed at most 8 s later (bench_gate.py, 9 runs).
+confirm_distance: 2.0         # m, straight line from the first sure estimate
 confirm_path: 3.0             # m along the estimates (the lab's smallest island loop is 3.3 m)
+# rad the heading must also turn on that way: one straight corridor fits every other, at any
+# heading (phase 1's gmapping map of the lab world: 1.2 m straight passed a place 1.36 m and
+# 90 degrees off).
+confirm_turn: 1.5
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 

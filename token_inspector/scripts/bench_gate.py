@@ -2,7 +2,7 @@
 """Replays the localization gate on recorded phase 2 runs (bench_phase2.py --record DIR).
 
     bench_gate.py DIR_OR_FILES... [--min-agreement 0.9] [--tolerance 0.05]
-                  [--confirm-distance 1.2] [--confirm-path 3.0]
+                  [--confirm-distance 2.0] [--confirm-path 3.0] [--confirm-turn 1.5]
 
 For every recording it pairs each amcl_pose with the scan of the same stamp,
 scores the scan against the map at the estimate (token_inspector.scan_agreement)
@@ -48,7 +48,7 @@ def replay(record, args, agreements_by_band):
     grid = load_map(record["map"])
     agreement = ScanAgreement.from_map(grid, args.tolerance)
     gate = LocalizationGate(min_agreement=args.min_agreement, confirm_distance=args.confirm_distance,
-                            confirm_path=args.confirm_path)
+                            confirm_path=args.confirm_path, confirm_turn=args.confirm_turn)
     gate.start(record["started"] + SPREAD_AFTER)
     scans = {round(scan[0], 3): scan for scan in record["scan"]}
     truth = record["truth"]
@@ -82,8 +82,9 @@ def main():
     parser.add_argument("recordings", nargs="+", help="bench_phase2.py --record folders or their JSON files")
     parser.add_argument("--min-agreement", type=float, default=0.9)
     parser.add_argument("--tolerance", type=float, default=0.05, help="m from a beam's end to a wall")
-    parser.add_argument("--confirm-distance", type=float, default=1.2)
+    parser.add_argument("--confirm-distance", type=float, default=2.0)
     parser.add_argument("--confirm-path", type=float, default=3.0)
+    parser.add_argument("--confirm-turn", type=float, default=1.5, help="rad")
     args = parser.parse_args()
     files = []
     for path in args.recordings:

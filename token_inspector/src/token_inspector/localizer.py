@@ -29,7 +29,12 @@ once all of these hold:
   counting the way of sure estimates only, the jump from the last sure one
   to the next after a long turn ended stretch after stretch of a cloud
   within 3 cm of the truth, and the gate never passed in 300 s.)
-  confirm_distance 0 gives the seed's gate.
+  The heading must also have turned by ``confirm_turn`` on the way: a
+  straight corridor fits every straight corridor of the map, at any
+  heading (measured on phase 1's gmapping map of the lab world: 1.2 m
+  straight along a corridor, every scan fitting 98-100 %, passed a place
+  1.36 m and 90 degrees off); a corner or a wall end is what tells
+  corridors apart. confirm_distance and confirm_turn 0 give the seed's gate.
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
@@ -38,6 +43,7 @@ global localization describes the old, wrong belief.
 import math
 from collections import namedtuple
 
+from current_pos.planar import normalize_angle
 from token_detector.behaviours import Arbiter
 from token_detector.wall_following import FindWall, FollowWall, TurnTowardsWall
 
@@ -65,6 +71,36 @@ def estimate_from_covariance(stamp, pose, covariance):
                     float(covariance[COVARIANCE_Y]), float(covariance[COVARIANCE_YAW]))
 
 
+class Stretch(object):
+    """The confirming stretch: from the first sure estimate to the latest one.
+
+    along: m of way, measured between points PATH_STEP apart. turned: rad between the
+    headings farthest apart on the way (unwrapped), which jitter barely widens.
+    """
+
+    def __init__(self, estimate):
+        self.first = self.latest = self.waypoint = estimate
+        self.along = 0.0
+        self.heading = self.heading_low = self.heading_high = estimate.yaw
+
+    def extend(self, estimate):
+        step = math.hypot(estimate.x - self.waypoint.x, estimate.y - self.waypoint.y)
+        if step >= PATH_STEP:
+            self.waypoint, self.along = estimate, self.along + step
+        self.heading += normalize_angle(estimate.yaw - self.latest.yaw)
+        self.heading_low = min(self.heading_low, self.heading)
+        self.heading_high = max(self.heading_high, self.heading)
+        self.latest = estimate
+
+    @property
+    def straight(self):
+        return math.hypot(self.latest.x - self.first.x, self.latest.y - self.first.y)
+
+    @property
+    def turned(self):
+        return self.heading_high - self.heading_low
+
+
 class LocalizationGate(object):
     """Decides from amcl estimates when the localization can be trusted.
 
@@ -73,27 +109,28 @@ class LocalizationGate(object):
     min_agreement: share of each confirming estimate's scan that must fit the map.
     confirm_distance, confirm_path: m the estimate must come in a straight
     line, or along its way, while confirming.
+    confirm_turn: rad the heading must also have turned on that way.
     """
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
-                 min_agreement=0.9, confirm_distance=1.2, confirm_path=3.0):
+                 min_agreement=0.9, confirm_distance=2.0, confirm_path=3.0, confirm_turn=1.5):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
             raise ValueError("variance thresholds must be positive")
         if not 0.0 <= min_agreement <= 1.0:
             raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
-        if min(confirm_distance, confirm_path) < 0.0:
-            raise ValueError("confirm distances must not be negative, got %r and %r"
-                             % (confirm_distance, confirm_path))
+        if min(confirm_distance, confirm_path, confirm_turn) < 0.0:
+            raise ValueError("confirm distances and turn must not be negative, got %r, %r and %r"
+                             % (confirm_distance, confirm_path, confirm_turn))
         self.min_time = float(min_time)
         self.max_var = (float(max_var_x), float(max_var_y), float(max_var_yaw))
         self.min_agreement = float(min_agreement)
         self.confirm_distance = float(confirm_distance)
         self.confirm_path = float(confirm_path)
+        self.confirm_turn = float(confirm_turn)
         self.started = None
-        # (first Estimate, latest Estimate, latest point of the way, m along) of the confirming stretch
-        self.confirming = None
+        self.confirming = None  # the Stretch being confirmed
         self.localized = None   # the Estimate that passed the gate
 
     def start(self, now):
@@ -127,22 +164,20 @@ class LocalizationGate(object):
         if not self.fits(agreement):
             self.confirming = None
             return False
-        if self.confirming is not None:
-            first, latest, waypoint, along = self.confirming
-            if math.hypot(estimate.x - latest.x, estimate.y - latest.y) > MAX_STEP:
-                self.confirming = None   # the cloud jumped
-        if self.confirming is None:
+        stretch = self.confirming
+        if stretch is not None and math.hypot(estimate.x - stretch.latest.x,
+                                              estimate.y - stretch.latest.y) > MAX_STEP:
+            stretch = None   # the cloud jumped
+        if stretch is None:
             if not self.confident(estimate):
+                self.confirming = None
                 return False
-            first, waypoint, along = estimate, estimate, 0.0
+            stretch = Stretch(estimate)
         else:
-            # Unsure for a moment: the way still counts.
-            step = math.hypot(estimate.x - waypoint.x, estimate.y - waypoint.y)
-            if step >= PATH_STEP:
-                waypoint, along = estimate, along + step
-        self.confirming = (first, estimate, waypoint, along)
-        straight = math.hypot(estimate.x - first.x, estimate.y - first.y)
-        if self.confident(estimate) and (straight >= self.confirm_distance or along >= self.confirm_path):
+            stretch.extend(estimate)   # unsure for a moment: the way still counts
+        self.confirming = stretch
+        far = stretch.straight >= self.confirm_distance or stretch.along >= self.confirm_path
+        if self.confident(estimate) and far and stretch.turned >= self.confirm_turn:
             self.localized = estimate
         return self.localized is not None
 

@@ -22,7 +22,12 @@ def estimate(stamp, var=0.001, x=1.0):
 
 def seed_gate(**params):
     """The seed's gate: variances and time only."""
-    return LocalizationGate(min_agreement=0.0, confirm_distance=0.0, **params)
+    return LocalizationGate(min_agreement=0.0, confirm_distance=0.0, confirm_turn=0.0, **params)
+
+
+def straight_gate(**params):
+    """The gate without the turn: these tests drive straight."""
+    return LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_turn=0.0, **params)
 
 
 def test_covariance_diagonal_is_read_from_row_major_entries():
@@ -88,7 +93,7 @@ def test_bad_parameters_are_rejected():
 
 
 def test_estimate_must_come_the_confirm_distance_with_each_scan_fitting():
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
+    gate = straight_gate(confirm_distance=1.0)
     gate.start(0.0)
     assert not gate.update(estimate(1.0, x=0.0), 0.97)
     assert not gate.update(estimate(2.0, x=0.4), 0.95)
@@ -102,7 +107,7 @@ def test_estimate_must_come_the_confirm_distance_with_each_scan_fitting():
     (1.2, None, 1.4),    # a scan not checked counts as not fitting
     (2.0, 0.97, 2.0)])   # a jump: the cloud moved, so the stretch starts where it now is
 def test_a_scan_off_the_map_or_a_jump_starts_the_confirming_stretch_anew(x, agreement, restart):
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0)
+    gate = straight_gate(confirm_distance=1.0)
     gate.start(0.0)
     for stamp, xi in enumerate((0.0, 0.4, 0.8), start=1):
         gate.update(estimate(stamp, x=xi), 0.97)
@@ -113,7 +118,7 @@ def test_a_scan_off_the_map_or_a_jump_starts_the_confirming_stretch_anew(x, agre
 
 
 def test_amcl_unsure_for_a_moment_ends_no_stretch():
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate = straight_gate(confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
     for stamp, x in enumerate((0.0, 0.4, 0.8), start=1):
         assert not gate.update(estimate(stamp, x=x), 0.97)
@@ -122,7 +127,7 @@ def test_amcl_unsure_for_a_moment_ends_no_stretch():
 
 
 def test_a_long_unsure_turn_counts_its_way_and_only_a_sure_estimate_passes():
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate = straight_gate(confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
     assert not gate.update(estimate(1.0, x=0.0), 0.97)
     for stamp, x in enumerate((0.2, 0.4, 0.6, 0.8, 1.0, 1.2), start=2):
@@ -131,29 +136,53 @@ def test_a_long_unsure_turn_counts_its_way_and_only_a_sure_estimate_passes():
 
 
 def test_shuttling_counts_along_the_path_only():
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate = straight_gate(confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
     for stamp, x in enumerate((0.0, 0.4, 0.8, 0.4, 0.0, 0.4, 0.8, 0.4), start=1):
         assert not gate.update(estimate(stamp, x=x), 0.97)   # 2.8 m along, never 1 m away
     assert gate.update(estimate(9.0, x=0.0), 0.97)
-    assert gate.confirming[3] == pytest.approx(3.2)
+    assert gate.confirming.along == pytest.approx(3.2)
 
 
 def test_jitter_in_place_makes_no_way():
     """A robot turning in a dead end: amcl's mean jitters 2 cm at every update and goes nowhere."""
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_path=3.0)
+    gate = straight_gate(confirm_distance=1.0, confirm_path=3.0)
     gate.start(0.0)
     for stamp in range(1, 400):
         jitter = 0.02 * math.cos(2.4 * stamp)
         assert not gate.update(estimate(float(stamp), x=1.0 + jitter), 0.97)
-    assert gate.confirming[3] == 0.0
+    assert gate.confirming.along == 0.0
 
 
 def test_small_steps_add_up_to_the_way():
     """Estimates 4 cm apart along a wall: the way is measured between points 0.1 m apart."""
-    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=10.0, confirm_path=3.0)
+    gate = straight_gate(confirm_distance=10.0, confirm_path=3.0)
     gate.start(0.0)
     xs = [0.04 * i for i in range(76)]     # 3.0 m
     for stamp, x in enumerate(xs[:-4], start=1):
         assert not gate.update(estimate(float(stamp), x=x), 0.97)
     assert gate.update(estimate(100.0, x=3.04), 0.97)
+
+
+def turning(stamp, x, yaw, y=2.0):
+    return estimate_from_covariance(stamp, (x, y, yaw), covariance(0.001, 0.001, 0.001))
+
+
+def test_a_straight_corridor_does_not_pass_without_a_turn():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=1.0, confirm_turn=1.5)
+    gate.start(0.0)
+    for stamp in range(1, 21):   # 2 m straight, yaw jittering by 0.05 rad
+        assert not gate.update(turning(float(stamp), 0.1 * stamp, 0.05 * (-1) ** stamp), 0.97)
+    # Round a corner: the heading turns by 1.6 rad over the next estimates.
+    for i, stamp in enumerate(range(21, 29), start=1):
+        passed = gate.update(turning(float(stamp), 2.0, 0.2 * i, y=2.0 + 0.05 * i), 0.97)
+    assert passed and gate.confirming.turned == pytest.approx(1.6 + 0.05)
+
+
+def test_the_turn_is_measured_across_the_wrap_at_pi():
+    gate = LocalizationGate(min_time=0.0, min_agreement=0.9, confirm_distance=0.5, confirm_turn=1.5)
+    gate.start(0.0)
+    yaws = [3.0, -3.0, -2.6, -2.2, -1.8, -1.6]    # through +-pi: 1.68 rad of turn, not 4.6
+    for stamp, yaw in enumerate(yaws, start=1):
+        done = gate.update(turning(float(stamp), 0.2 * stamp, yaw), 0.97)
+    assert done and gate.confirming.turned == pytest.approx(2.0 * math.pi - 4.6)
