@@ -9,7 +9,8 @@ command): phase 1, phase 2 from a random kidnapped start on phase 1's map and to
 and the mission report in OUT/STACK/WORLD/. The generated labyrinths are random:0..N-1,
 plain and with each of --options (rooms, 45-degree walls). The table has a row per
 world and stack: phase 1
-tokens found/true, position error median/max, phase 1 sim time, the metres
+tokens found/true, position error median/max against the saved map (where it puts each
+true token, token_inspector.sim_runs.MapDisplacement) and in the world frame, phase 1 sim time, the metres
 of true wall phase 1's map lost (scan_matching_slam.evaluation.lost_walls); phase 2
 localization sim time, tokens visited/found, driven/optimal tour ratio (the
 optimum over the saved map's geodesics from the true pose where the tour
@@ -33,9 +34,9 @@ from labyrinth_sim.world import WorldError
 from token_mission.report import ReportError
 from token_mission.sim_run import STACKS, MissionError, run_mission
 
-COLUMNS = ('world', 'stack', 'p1 found', 'err med/max cm', 'p1 s', 'lost m', 'p2 loc s', 'visited', 'tour ratio',
-           'bumps', 'gap cm', 'mission s', 'wall s')
-WIDTHS = (18, 9, 9, 15, 7, 7, 9, 8, 11, 6, 7, 10, 7)
+COLUMNS = ('world', 'stack', 'p1 found', 'err med/max cm', 'world cm', 'p1 s', 'lost m', 'p2 loc s', 'visited',
+           'tour ratio', 'bumps', 'gap cm', 'mission s', 'wall s')
+WIDTHS = (18, 9, 9, 15, 10, 7, 7, 9, 8, 11, 6, 7, 10, 7)
 NAV_BENCHMARKS = (('scan_matching_slam', 'bench_mapping.py'), ('particle_localization', 'bench_localization.py'),
                   ('grid_move_base', 'bench_planner.py'))
 
@@ -55,11 +56,13 @@ def closest(*phases):
 
 def row(world, stack, report, wall):
     p1, p2 = report['phase1'], report.get('phase2', {})
-    errors = '-' if p1['error_median'] is None else '%.1f/%.1f' % (100 * p1['error_median'], 100 * p1['error_max'])
+    errors, in_world = ('-' if p1.get(median) is None else '%.1f/%.1f' % (100 * p1[median], 100 * p1[maximum])
+                        for median, maximum in (('error_median', 'error_max'),
+                                                ('error_world_median', 'error_world_max')))
     localizing = p2.get('phase_times', {}).get('localizing')
     ratio = p2.get('tour_ratio')
     lost = p1.get('lost_walls')
-    return (world, stack, '%d/%d' % (p1['tokens_found'], p1['tokens_true']), errors, '%.0f%s' % (p1['sim_time'], mark(p1)),
+    return (world, stack, '%d/%d' % (p1['tokens_found'], p1['tokens_true']), errors, in_world, '%.0f%s' % (p1['sim_time'], mark(p1)),
             '-' if lost is None else '%.2f' % sum(length for length, _, _ in lost),
             '-' if localizing is None else '%.1f' % localizing,
             '%d/%d' % (len(p2.get('tour', [])), p1['tokens_registered']) if p2 else '-',

@@ -47,9 +47,10 @@ START_CLEARANCE = 0.05   # m between the robot's footprint and any wall at the s
 FOOTPRINT_RADIUS = 0.105
 FOOTPRINT_OFFSET = -0.032   # footprint centre ahead of base_footprint
 
-# MapDisplacement's search about the rigid pose: a SLAM map is off by a few cm, not more.
-DISPLACEMENT_REACH = 0.08        # m
-DISPLACEMENT_STEP = 0.005        # m
+# MapDisplacement's search about the rigid pose: a SLAM map turned by a degree is 12 cm off 7 m
+# from where it began (gmapping, lab world).
+DISPLACEMENT_REACH = 0.16        # m
+DISPLACEMENT_STEP = 0.01         # m
 DISPLACEMENT_YAW_REACH = 0.04    # rad
 DISPLACEMENT_YAW_STEP = 0.01     # rad
 

@@ -22,7 +22,8 @@ from map_files.map_io import MapError, load_map
 from scan_matching_slam.evaluation import lost_walls
 from token_detector.token_registry import TokenFileError, read_tokens
 from token_inspector import sim_runs
-from token_mission.evaluation import Point, path_length, run_metrics, split_at_jumps, stopped_by_itself
+from token_mission.evaluation import (Point, path_length, run_metrics, score_tokens, split_at_jumps,
+                                      stopped_by_itself)
 from token_mission.recording import RecordingError, read_recording
 from token_mission.report_drawing import Layers, draw_report
 
@@ -68,7 +69,10 @@ def summary_lines(report):
             lines.append('  tokens %d/%d found, %d registered' % (m['tokens_found'], m['tokens_true'],
                                                               m['tokens_registered']))
             lines.append('  duplicates %d, false tokens %d' % (m['duplicates'], m['false_tokens']))
-            lines.append('  error median %s, max %s' % (centimetres(m['error_median']), centimetres(m['error_max'])))
+            lines.append('  error median %s, max %s%s' % (
+                centimetres(m['error_median']), centimetres(m['error_max']), '' if 'error_world_median' not in m
+                else ' against the map (world frame %s, %s)' % (centimetres(m['error_world_median']),
+                                                                 centimetres(m['error_world_max']))))
         if 'tour' in m:
             lines.append('  tour %s' % ' '.join(str(name) for name in m['tour']))
         if m.get('tour_ratio') is not None:
@@ -84,6 +88,27 @@ def summary_lines(report):
         lines.append('  stopped by itself: %s' % ('yes' if m['stopped_by_itself'] else
                                                   'NO (last phase %s)' % (m['last_phase'] or 'none')))
     return lines
+
+
+def scores_against_map(run, found, world, grid, start):
+    """Phase 1's token scores against where the saved map puts each true token.
+
+    The world-frame scores (run_metrics) move the truth into the map rigidly, so a map that
+    SLAM turned by a degree puts a perfectly registered token 10 cm off at the far end. Phase 2
+    drives by the map: what counts is the token's place among the map's walls
+    (sim_runs.MapDisplacement). The world-frame median and max stay beside them.
+    """
+    in_world = run_metrics(run, start, found)
+    displacement = sim_runs.MapDisplacement(world, grid, start)
+    world_to_map = inverse(start)
+    true = []
+    for t in run.true_tokens:
+        x, y, _ = compose(world_to_map, (t['x'], t['y'], 0.0))
+        dx, dy, _ = displacement.at((x, y, 0.0))
+        true.append(Point(t['name'], x + dx, y + dy))
+    scores = score_tokens(found, true).as_dict()
+    scores.update(error_world_median=in_world['error_median'], error_world_max=in_world['error_max'])
+    return scores
 
 
 def tour_figures(run, in_map, folder):
@@ -148,6 +173,7 @@ def make_report(folder, worlds_dir, world_name=None):
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
         report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[phase]))
         if phase == 'phase1' and worlds.get(names[phase]) is not None:
+            report[phase].update(scores_against_map(run, found, worlds[names[phase]], grid, start))
             # Walls the saved map lost: phase 2's planners would drive into them.
             report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
                 worlds[names[phase]], grid.data, grid.origin[:2], grid.resolution, start)]
