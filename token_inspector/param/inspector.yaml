@@ -23,6 +23,10 @@ confirm_path: 3.0             # m along the estimates (the lab's smallest island
 # 90 degrees off).
 confirm_turn: 1.5
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
+# Lost after the gate: the median share of the last lost_window scans on the map's walls below
+# lost_agreement, and the inspector localizes again (localizer.LostCheck; lost_window 0: never).
+lost_agreement: 0.85
+lost_window: 10
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 
 # MoveBaseRunner
@@ -31,6 +35,11 @@ snap_radius: 0.25             # m; farthest that approach point may lie from the
 reach_distance: 0.025         # m, move_base feedback pose this near the token = reached (token_extent's margin)
 max_failures: 10              # (seed) consecutive move_base failures before the WallFollowerRunner
 recovery_time: 12.0           # (seed) s of wall following after a move_base failure
+# A try fails when the robot has not come progress_distance from where it was progress_time ago:
+# DWA shuttled back and forth at a corner for up to 560 s before move_base gave up (phase 2 on
+# phase 1's gmapping map of the lab world).
+progress_time: 30.0           # s (0: only move_base's result ends a try)
+progress_distance: 0.5        # m
 
 # WallFollowerRunner (and the WallLocalizer): phase 1's wall follower, farther from the wall
 # so that move_base's next try does not start inside the walls' inflated cost.

@@ -182,6 +182,49 @@ class LocalizationGate(object):
         return self.localized is not None
 
 
+class LostCheck(object):
+    """After the gate: does the scan still fit the map where amcl puts the robot?
+
+    A look-alike can fit every scan of a confirming stretch (lab world, gmapping's map: a
+    dead end 1.5 m and 90 degrees off fitted 3 m of way, 98 % of the beams), but not
+    those of the tour after it. Measured on four recorded runs: where amcl was right, the
+    median share of the last 10 estimates never fell below 0.96 while touring; where it
+    was wrong, it fell to 0.56-0.87 within 45 s. Lost: that median below ``min_agreement``
+    over ``window`` estimates (window 0: never lost).
+    """
+
+    def __init__(self, min_agreement=0.85, window=10):
+        if not 0.0 <= min_agreement <= 1.0:
+            raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
+        if window < 0:
+            raise ValueError("window must not be negative, got %r" % window)
+        self.min_agreement = float(min_agreement)
+        self.window = int(window)
+        self.shares = []
+
+    def reset(self):
+        self.shares = []
+
+    def update(self, agreement):
+        """Take one estimate's share (None: not measured, skipped); True when lost."""
+        if self.window == 0 or agreement is None:
+            return False
+        self.shares = (self.shares + [agreement])[-self.window:]
+        if len(self.shares) < self.window:
+            return False
+        return median(self.shares) < self.min_agreement
+
+    @property
+    def median(self):
+        return median(self.shares) if self.shares else None
+
+
+def median(values):
+    ordered = sorted(values)
+    middle = len(ordered) // 2
+    return ordered[middle] if len(ordered) % 2 else 0.5 * (ordered[middle - 1] + ordered[middle])
+
+
 class WallLocalizer(object):
     """Left-wall following (phase 1's behaviours) until the gate passes.
 

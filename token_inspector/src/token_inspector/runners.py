@@ -4,7 +4,10 @@
 does the actionlib calls): send the goal; count it reached once the
 feedback pose is within ``reach_distance`` of the token (move_base's own
 goal tolerance is about its pose, not about standing on the paper) or
-move_base reports success; on any other result count a failure and let the
+move_base reports success; on any other result, or when the robot has not
+come ``progress_distance`` from where it was for ``progress_time`` s while
+move_base drives (DWA can shuttle back and forth at a corner for minutes
+before move_base's own recoveries give up), count a failure and let the
 wall follower drive for ``recovery_time`` s, so that the next try starts
 from somewhere else; after ``max_failures`` consecutive failures give up
 on move_base for this goal, and the node runs the ``WallFollowerRunner``
@@ -66,18 +69,26 @@ class MoveBaseRunner(object):
     reach_distance: feedback pose this near the goal (m) counts as reached.
     max_failures: consecutive failed tries before giving up (seed: 10).
     recovery_time: s the wall follower drives after a failure (seed: 12).
+    progress_time, progress_distance: a try fails when the feedback pose has
+    not come progress_distance (m) from where it was progress_time (s) ago
+    (progress_time 0: only move_base's result counts).
     """
 
-    def __init__(self, reach_distance=0.04, max_failures=10, recovery_time=12.0):
+    def __init__(self, reach_distance=0.04, max_failures=10, recovery_time=12.0,
+                 progress_time=30.0, progress_distance=0.5):
         if max_failures < 1:
             raise ValueError("max_failures must be at least 1")
         self.reach_distance = float(reach_distance)
         self.max_failures = int(max_failures)
         self.recovery_time = float(recovery_time)
+        self.progress_time = float(progress_time)
+        self.progress_distance = float(progress_distance)
         self.goal = None
         self.failures = 0   # consecutive, over goals: a success resets them
+        self.stalled = False   # the last failure was no progress, not move_base's result
         self._state = None
         self._recover_until = None
+        self._anchor = None    # (x, y, time) the robot has to get progress_distance from
 
     def start(self, goal_xy):
         """A new goal (map x, y): the next step sends it."""
@@ -88,10 +99,20 @@ class MoveBaseRunner(object):
         """The node has sent the goal."""
         if self._state == SEND_GOAL:
             self._state = WAIT
+            self._anchor = None
 
-    def on_feedback(self, base_xy):
-        """move_base's feedback pose (map x, y) while the goal is active."""
-        if self._state == WAIT and distance(base_xy, self.goal) <= self.reach_distance:
+    def on_feedback(self, base_xy, now):
+        """move_base's feedback pose (map x, y) at time now (s) while the goal is active."""
+        if self._state != WAIT:
+            return
+        if distance(base_xy, self.goal) <= self.reach_distance:
+            self._reached()
+        elif self._anchor is None or distance(base_xy, self._anchor) >= self.progress_distance:
+            self._anchor = (base_xy[0], base_xy[1], float(now))
+
+    def visited(self):
+        """The robot stands on the goal (by any evidence): a try still on is a success."""
+        if self._state == WAIT:
             self._reached()
 
     def on_result(self, succeeded, now):
@@ -103,9 +124,10 @@ class MoveBaseRunner(object):
         else:
             self.fail(now)
 
-    def fail(self, now):
+    def fail(self, now, stalled=False):
         """Count a failed try at time now (s): recover, or give up after too many."""
         self.failures += 1
+        self.stalled = stalled
         if self.failures >= self.max_failures:
             self._state = GAVE_UP
         else:
@@ -120,6 +142,9 @@ class MoveBaseRunner(object):
         """What to do at time now (s): one of SEND_GOAL, WAIT, RECOVER, REACHED, GAVE_UP."""
         if self._state == RECOVER and now >= self._recover_until:
             self._state = SEND_GOAL
+        elif (self._state == WAIT and self.progress_time > 0.0 and self._anchor is not None
+              and now - self._anchor[2] >= self.progress_time):
+            self.fail(now, stalled=True)
         return self._state
 
 

@@ -5,7 +5,7 @@ import pytest
 
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.wall_following import WallFollowingParams
-from token_inspector.localizer import (Estimate, LocalizationGate, WallLocalizer,
+from token_inspector.localizer import (Estimate, LocalizationGate, LostCheck, WallLocalizer,
                                        estimate_from_covariance)
 
 
@@ -186,3 +186,20 @@ def test_the_turn_is_measured_across_the_wrap_at_pi():
     for stamp, yaw in enumerate(yaws, start=1):
         done = gate.update(turning(float(stamp), 0.2 * stamp, yaw), 0.97)
     assert done and gate.confirming.turned == pytest.approx(2.0 * math.pi - 4.6)
+
+
+def test_lost_when_the_median_of_the_window_falls_below():
+    check = LostCheck(min_agreement=0.85, window=10)
+    shares = [0.99] * 10 + [0.6] * 4       # a few bad scans: the median holds
+    assert not any(check.update(share) for share in shares)
+    assert [check.update(0.6) for _ in range(2)] == [True, True]   # half the last 10 below, then more
+    check.reset()
+    assert not check.update(0.1)           # a fresh window needs 10 first
+
+
+def test_unmeasured_scans_do_not_count_and_window_zero_never_loses():
+    check = LostCheck(window=3)
+    assert not any(check.update(share) for share in (None, 0.1, None, 0.1))
+    assert check.update(0.1)
+    never = LostCheck(window=0)
+    assert not any(never.update(0.0) for _ in range(20))

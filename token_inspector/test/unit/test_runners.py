@@ -28,9 +28,9 @@ def sent_runner(**kwargs):
 
 def test_reached_by_feedback_distance():
     runner = sent_runner(reach_distance=0.04)
-    runner.on_feedback((1.9, 1.0))
+    runner.on_feedback((1.9, 1.0), 1.0)
     assert runner.step(1.0) == WAIT
-    runner.on_feedback((1.97, 1.0))
+    runner.on_feedback((1.97, 1.0), 1.1)
     assert runner.step(1.1) == REACHED
 
 
@@ -72,10 +72,40 @@ def test_gives_up_after_consecutive_failures_only():
 
 def test_results_after_reaching_are_ignored():
     runner = sent_runner()
-    runner.on_feedback((2.0, 1.0))
+    runner.on_feedback((2.0, 1.0), 1.0)
     runner.on_result(False, 1.0)   # the cancel the node sent after REACHED
     assert runner.step(1.0) == REACHED
     assert runner.failures == 0
+
+
+def test_a_try_without_progress_fails():
+    """DWA shuttling 0.3 m back and forth for 30 s: a failure, then the wall follower."""
+    runner = sent_runner(progress_time=30.0, progress_distance=0.5, recovery_time=12.0)
+    for i in range(300):
+        now = 0.1 * i
+        runner.on_feedback((1.0 + 0.15 * math.sin(0.5 * now), 0.5), now)
+        assert runner.step(now) == WAIT
+    runner.on_feedback((1.0, 0.5), 30.0)
+    assert runner.step(30.0) == RECOVER and runner.stalled and runner.failures == 1
+    assert runner.step(42.0) == SEND_GOAL
+
+
+def test_a_slow_but_steady_try_goes_on():
+    runner = sent_runner(progress_time=30.0, progress_distance=0.5)
+    for i in range(1200):   # 0.02 m/s: 0.5 m every 25 s
+        now = 0.1 * i
+        runner.on_feedback((0.002 * i, 0.0), now)
+        assert runner.step(now) == WAIT
+
+
+def test_a_visit_while_move_base_drives_is_a_success():
+    runner = sent_runner(max_failures=2, recovery_time=1.0)
+    runner.on_result(False, 0.0)
+    assert runner.failures == 1
+    runner.step(1.0)
+    runner.sent()
+    runner.visited()   # the Pixy saw the token before move_base arrived
+    assert runner.step(1.0) == REACHED and runner.failures == 0
 
 
 def test_bad_max_failures():
