@@ -48,9 +48,12 @@ FOOTPRINT_RADIUS = 0.105
 FOOTPRINT_OFFSET = -0.032   # footprint centre ahead of base_footprint
 
 # MapDisplacement's search about the rigid pose: a SLAM map turned by a degree is 12 cm off 7 m
-# from where it began (gmapping, lab world).
-DISPLACEMENT_REACH = 0.16        # m
-DISPLACEMENT_STEP = 0.01         # m
+# from where it began (gmapping, lab world), so a coarse search that far finds the place, and
+# a fine one about it the mean (one wide fine search spreads it by up to a cm).
+DISPLACEMENT_REACH = 0.16        # m, the coarse search
+DISPLACEMENT_COARSE_STEP = 0.02  # m
+DISPLACEMENT_FINE_REACH = 0.06   # m about the coarse search's best offset
+DISPLACEMENT_STEP = 0.005        # m
 DISPLACEMENT_YAW_REACH = 0.04    # rad
 DISPLACEMENT_YAW_STEP = 0.01     # rad
 
@@ -102,8 +105,9 @@ class MapDisplacement(object):
     scan of the world from the true pose (map frame) on the localizer's own
     likelihood field of the map (amcl's sigma_hit and independent beams from
     particle_localization) over sensor poses within DISPLACEMENT_REACH of
-    the rigid one, and returns the posterior mean offset (dx, dy, dyaw) in
-    the map frame: within a cm on a map rasterised from the world.
+    the rigid one, then finer about the best of them, and returns the
+    posterior mean offset (dx, dy, dyaw) in the map frame: within 1.5 cm on a
+    map rasterised from the world.
     """
 
     def __init__(self, world, grid, map_in_world):
@@ -114,19 +118,32 @@ class MapDisplacement(object):
         self.lidar = Lidar(world, noise=False)
         self.map_in_world = map_in_world
         self.world_to_map = inverse(map_in_world)
-        steps = np.arange(-DISPLACEMENT_REACH, DISPLACEMENT_REACH + 1e-9, DISPLACEMENT_STEP)
         yaws = np.arange(-DISPLACEMENT_YAW_REACH, DISPLACEMENT_YAW_REACH + 1e-9, DISPLACEMENT_YAW_STEP)
-        self.offsets = np.array([(dx, dy, dyaw) for dx in steps for dy in steps for dyaw in yaws])
+        self.coarse = offset_grid(DISPLACEMENT_REACH, DISPLACEMENT_COARSE_STEP, yaws)
+        self.fine = offset_grid(DISPLACEMENT_FINE_REACH, DISPLACEMENT_STEP, yaws)
 
     def at(self, map_pose):
         sensor = self.lidar.sensor_pose(compose(self.map_in_world, map_pose))
         ranges = self.lidar.true_ranges(*sensor)
         usable = np.isfinite(ranges) & (ranges >= RANGE_MIN) & (ranges <= RANGE_MAX)
-        log_beams = self.field.log_likelihoods(self.offsets + compose(self.world_to_map, sensor),
-                                               ranges[usable], self.lidar.beam_angles[usable])
-        log_scan = log_beams.mean(axis=1) * AMCL["laser_independent_beams"]
-        weights = np.exp(log_scan - log_scan.max())
-        return tuple(np.dot(weights, self.offsets) / weights.sum())
+        rigid = np.array(compose(self.world_to_map, sensor))
+
+        def log_scan(offsets):
+            log_beams = self.field.log_likelihoods(offsets + rigid, ranges[usable],
+                                                   self.lidar.beam_angles[usable])
+            return log_beams.mean(axis=1) * AMCL["laser_independent_beams"]
+
+        best = self.coarse[np.argmax(log_scan(self.coarse))]
+        offsets = self.fine + (best[0], best[1], 0.0)
+        scores = log_scan(offsets)
+        weights = np.exp(scores - scores.max())
+        return tuple(np.dot(weights, offsets) / weights.sum())
+
+
+def offset_grid(reach, step, yaws):
+    """(dx, dy, dyaw) offsets: x and y within reach (m) in steps, each with every yaw."""
+    steps = np.arange(-reach, reach + 1e-9, step)
+    return np.array([(dx, dy, dyaw) for dx in steps for dy in steps for dyaw in yaws])
 
 
 def true_tokens_in_map(world, map_in_world, found):
