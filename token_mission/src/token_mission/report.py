@@ -69,10 +69,11 @@ def summary_lines(report):
             lines.append('  tokens %d/%d found, %d registered' % (m['tokens_found'], m['tokens_true'],
                                                               m['tokens_registered']))
             lines.append('  duplicates %d, false tokens %d' % (m['duplicates'], m['false_tokens']))
-            lines.append('  error median %s, max %s%s' % (
-                centimetres(m['error_median']), centimetres(m['error_max']), '' if 'error_world_median' not in m
-                else ' against the map (world frame %s, %s)' % (centimetres(m['error_world_median']),
-                                                                 centimetres(m['error_world_max']))))
+            lines.append('  error median %s, max %s%s' % (centimetres(m['error_median']), centimetres(m['error_max']),
+                                                           ' on the map' if 'error_world_median' in m else ''))
+            if 'error_world_median' in m:
+                lines.append('  in the world frame %s, %s' % (centimetres(m['error_world_median']),
+                                                             centimetres(m['error_world_max'])))
         if 'tour' in m:
             lines.append('  tour %s' % ' '.join(str(name) for name in m['tour']))
         if m.get('tour_ratio') is not None:
@@ -80,6 +81,7 @@ def summary_lines(report):
         times = ', '.join('%s %.0f' % item for item in m['phase_times'].items())  # in the order entered
         lines.append('  sim %.0f s (%s)' % (m['sim_time'], times or 'no phases'))
         if 'lost_walls' in m:
+            # Rigidly: a map SLAM turned by a degree shows stretches of every far wall as lost.
             lines.append('  map lost %s' % (', '.join('%.2f m of wall at (%.2f, %.2f)' % tuple(stretch)
                                                      for stretch in m['lost_walls']) or 'no wall'))
         closest = m.get('closest_to_walls')
