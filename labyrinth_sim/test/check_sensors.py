@@ -185,8 +185,9 @@ class Sensors(unittest.TestCase):
             self.teleport(x, y, yaw)
             self.drive(0.22, 0.0, 5.0)
             for truth in self.truth.messages[-150:]:
+                # The Burger's body ends 3.8 cm ahead of base_footprint (labyrinth_sim.world).
                 px, py, _ = planar(truth.pose)
-                self.assertTrue(INNER_LOW + 0.05 < px < INNER_HIGH - 0.05 and INNER_LOW + 0.05 < py < INNER_HIGH - 0.05,
+                self.assertTrue(INNER_LOW + 0.035 < px < INNER_HIGH - 0.035 and INNER_LOW + 0.035 < py < INNER_HIGH - 0.035,
                                 'base_footprint at (%.3f, %.3f) is inside a wall' % (px, py))
         self.assertGreaterEqual(len(self.bump.messages) - bumps_before, 3, 'wall contact was not reported')
 
