@@ -97,4 +97,6 @@ def test_our_navigation_parameters_lie_over_turtlebot3s():
     assert nav['/move_base/base_local_planner'] == 'dwa_local_planner/DWAPlannerROS'
     assert (nav['/move_base/global_costmap/inflation_radius'], nav['/move_base/global_costmap/cost_scaling_factor'],
             nav['/move_base/local_costmap/inflation_radius'], nav['/move_base/local_costmap/cost_scaling_factor']) == (
-        0.5, 80.0, 1.0, 40.0)                                              # the seed's costmaps
+        0.5, 20.0, 1.0, 40.0)                      # the seed's costmaps, but the global scaling (seed: 80)
+    assert nav['/move_base/local_costmap/static_map'] is True                # TurtleBot3: false
+    assert nav['/move_base/DWAPlannerROS/forward_point_distance'] == 0.1   # TurtleBot3: 0.325
