@@ -28,9 +28,9 @@ DEFAULT_WALL_HEIGHT = 0.20
 # TurtleBot3 Burger footprint from its URDF, in base_footprint (the wheel axle): the body box
 # of 0.14 x 0.14 m centred 32 mm behind the axle, and the wheels (radius 0.033 m) out to
 # +-0.089 m beside it, each as (x_min, x_max, y_min, y_max). The body ends 3.8 cm ahead of the
-# axle: a circle around the body's centre that holds the wheels would reach 7.3 cm ahead, and
-# kept the robot off wall ends that the real one passes (and that move_base's footprint,
-# whose front is 2.5 cm ahead, plans past).
+# axle: the 0.105 m circle about the body's centre used before reached 7.3 cm ahead, and kept
+# the robot off wall ends that the real one passes (and that move_base's footprint, whose
+# front is 2.5 cm ahead, plans past).
 BURGER_BOXES = ((-0.102, 0.038, -0.070, 0.070), (-0.033, 0.033, -0.089, 0.089))
 BURGER_CENTRE_OFFSET = -0.032   # x of the body's centre in base_footprint
 # Radius of the circle around the body's centre that holds the whole footprint.
