@@ -16,8 +16,8 @@ once all of these hold:
 - beyond the seed: the estimate has come ``confirm_distance`` metres
   (straight line) from where it was first sure, or ``confirm_path``
   metres along its way (measured between points ``PATH_STEP`` apart),
-  with the scan of every estimate on the way fitting the map there (a share of at least ``min_agreement``, see
-  token_inspector.scan_agreement). A tight cloud in a look-alike place
+  with the scan of every estimate on the way fitting the map there (a
+  share of at least ``min_agreement``, see token_inspector.scan_agreement). A tight cloud in a look-alike place
   fits its first scans, but not those a few metres on. The path alone is
   not enough: a wall follower circling a small island (lab: 1.3 m by
   0.3 m) goes round a loop that a look-alike loop elsewhere fits for a
@@ -41,7 +41,8 @@ global localization describes the old, wrong belief.
 """
 
 import math
-from collections import namedtuple
+from collections import deque, namedtuple
+from statistics import median
 
 from current_pos.planar import normalize_angle
 from token_detector.behaviours import Arbiter
@@ -200,29 +201,21 @@ class LostCheck(object):
             raise ValueError("window must not be negative, got %r" % window)
         self.min_agreement = float(min_agreement)
         self.window = int(window)
-        self.shares = []
+        self.shares = deque(maxlen=self.window)
 
     def reset(self):
-        self.shares = []
+        self.shares.clear()
 
     def update(self, agreement):
         """Take one estimate's share (None: not measured, skipped); True when lost."""
         if self.window == 0 or agreement is None:
             return False
-        self.shares = (self.shares + [agreement])[-self.window:]
-        if len(self.shares) < self.window:
-            return False
-        return median(self.shares) < self.min_agreement
+        self.shares.append(agreement)
+        return len(self.shares) == self.window and median(self.shares) < self.min_agreement
 
     @property
     def median(self):
         return median(self.shares) if self.shares else None
-
-
-def median(values):
-    ordered = sorted(values)
-    middle = len(ordered) // 2
-    return ordered[middle] if len(ordered) % 2 else 0.5 * (ordered[middle - 1] + ordered[middle])
 
 
 class WallLocalizer(object):

@@ -126,11 +126,11 @@ class MapDisplacement(object):
         sensor = self.lidar.sensor_pose(compose(self.map_in_world, map_pose))
         ranges = self.lidar.true_ranges(*sensor)
         usable = np.isfinite(ranges) & (ranges >= RANGE_MIN) & (ranges <= RANGE_MAX)
+        ranges, angles = ranges[usable], self.lidar.beam_angles[usable]
         rigid = np.array(compose(self.world_to_map, sensor))
 
         def log_scan(offsets):
-            log_beams = self.field.log_likelihoods(offsets + rigid, ranges[usable],
-                                                   self.lidar.beam_angles[usable])
+            log_beams = self.field.log_likelihoods(offsets + rigid, ranges, angles)
             return log_beams.mean(axis=1) * AMCL["laser_independent_beams"]
 
         best = self.coarse[np.argmax(log_scan(self.coarse))]

@@ -98,9 +98,8 @@ def scores_against_map(run, found, world, grid, start):
     The world-frame scores (run_metrics) move the truth into the map rigidly, so a map that
     SLAM turned by a degree puts a perfectly registered token 10 cm off at the far end. Phase 2
     drives by the map: what counts is the token's place among the map's walls
-    (sim_runs.MapDisplacement). The world-frame median and max stay beside them.
+    (sim_runs.MapDisplacement).
     """
-    in_world = run_metrics(run, start, found)
     displacement = sim_runs.MapDisplacement(world, grid, start)
     world_to_map = inverse(start)
     true = []
@@ -108,9 +107,7 @@ def scores_against_map(run, found, world, grid, start):
         x, y, _ = compose(world_to_map, (t['x'], t['y'], 0.0))
         dx, dy, _ = displacement.at((x, y, 0.0))
         true.append(Point(t['name'], x + dx, y + dy))
-    scores = score_tokens(found, true).as_dict()
-    scores.update(error_world_median=in_world['error_median'], error_world_max=in_world['error_max'])
-    return scores
+    return score_tokens(found, true).as_dict()
 
 
 def tour_figures(run, in_map, folder):
@@ -175,7 +172,11 @@ def make_report(folder, worlds_dir, world_name=None):
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
         report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[phase]))
         if phase == 'phase1' and worlds.get(names[phase]) is not None:
+            # The world-frame median and max stay beside the scores against the map.
+            in_world = {'error_world_median': report[phase]['error_median'],
+                        'error_world_max': report[phase]['error_max']}
             report[phase].update(scores_against_map(run, found, worlds[names[phase]], grid, start))
+            report[phase].update(in_world)
             # Walls the saved map lost: phase 2's planners would drive into them.
             report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
                 worlds[names[phase]], grid.data, grid.origin[:2], grid.resolution, start)]
