@@ -95,7 +95,7 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, 
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
                         "--map", map_yaml, "--tokens", tokens, "--world", world_arg,
-                        "--time-limit", str(time_limit)] + (["--record", record] if record else []) + [
+                        "--stack", stack, "--time-limit", str(time_limit)] + (["--record", record] if record else []) + [
                         "--map-in-world"] + ["%r" % value for value in map_in_world], env=env, check=False)
     finally:
         launch.terminate()
@@ -157,7 +157,8 @@ def monitor(args):
     if record.localized is not None:
         error, _ = record.localization_error()
         map_error, _ = record.localization_error(
-            sim_runs.MapDisplacement(world, load_map(args.map), tuple(args.map_in_world)))
+            sim_runs.MapDisplacement(world, sim_runs.map_as_localized(load_map(args.map), args.stack),
+                                     tuple(args.map_in_world)))
         figures.update(localization_time=record.localized[0] - record.started,
                        localization_error=error, map_error=map_error)
         if record.finished is not None:
@@ -206,6 +207,7 @@ def main():
     parser.add_argument("--port", type=int, default=11680, help="port of the runs' ROS master")
     parser.add_argument("--time-limit", type=float, default=900.0, help="sim s per run")
     parser.add_argument("--monitor", help=argparse.SUPPRESS)
+    parser.add_argument("--stack", help=argparse.SUPPRESS)
     parser.add_argument("--map", help=argparse.SUPPRESS)
     parser.add_argument("--tokens", help=argparse.SUPPRESS)
     parser.add_argument("--world", help=argparse.SUPPRESS)

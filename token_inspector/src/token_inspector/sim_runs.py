@@ -23,7 +23,7 @@ import re
 import numpy as np
 
 from current_pos.planar import compose, inverse, normalize_angle
-from map_files.map_io import load_map
+from map_files.map_io import OccupancyMap, corner_of_centred_origin, load_map
 from labyrinth_sim.lidar import RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.world import Token
@@ -95,6 +95,19 @@ def random_start(world, reachable, rng, tries=10000):
     raise ValueError("no free, reachable start pose found in %d tries" % tries)
 
 
+def map_as_localized(grid, stack):
+    """The map (map_io.OccupancyMap) as phase 2's localizer on stack reads it.
+
+    amcl takes the file's origin for the centre of cell (0, 0), as gmapping
+    writes it; the stand-in amcl, like costmap_2d, for its lower-left corner
+    (map_io). Read the other way, a map is half a cell off (1.4 cm at
+    gmapping's 2 cm cells, 3.5 cm at 5 cm), and so is every score against it.
+    """
+    if stack != "real":
+        return grid
+    return OccupancyMap(grid.data, grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution))
+
+
 class MapDisplacement(object):
     """Where a map's walls put a robot that truly stands at a pose.
 
@@ -107,7 +120,8 @@ class MapDisplacement(object):
     particle_localization) over sensor poses within DISPLACEMENT_REACH of
     the rigid one, then finer about the best of them, and returns the
     posterior mean offset (dx, dy, dyaw) in the map frame: within 1.5 cm on a
-    map rasterised from the world.
+    map rasterised from the world. grid: the map as the localizer reads it
+    (map_as_localized).
     """
 
     def __init__(self, world, grid, map_in_world):

@@ -9,6 +9,7 @@ from current_pos.planar import compose, inverse
 from labyrinth_sim.world import Token
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
+from map_files.map_io import centred_origin
 from token_inspector import sim_runs
 from token_inspector.sim_runs import MapDisplacement, RunRecord, true_tokens_in_map
 
@@ -104,6 +105,19 @@ def test_map_displacement_is_nil_on_a_true_map_and_finds_a_map_built_off_its_fra
     expected = np.subtract(compose(inverse(built), compose(frame, truth))[:2], truth[:2])
     assert np.hypot(dx - expected[0], dy - expected[1]) < 0.01
     assert np.hypot(dx, dy) > 0.02
+
+
+def test_a_map_written_as_gmapping_writes_it_is_nil_displaced_only_as_amcl_reads_it():
+    world = load_world(SMALL)
+    frame = world.start
+    truth = compose(inverse(frame), world.start)
+    grid = world_occupancy_map(world, 0.05, frame)
+    grid.origin = centred_origin(grid.origin, grid.resolution)   # the file gmapping would write
+    as_amcl = MapDisplacement(world, sim_runs.map_as_localized(grid, "real"), frame)
+    assert np.hypot(*as_amcl.at(truth)[:2]) < 0.01
+    # Read with the origin at the cell's corner, the walls lie half a cell (3.5 cm) off.
+    as_corner = MapDisplacement(world, sim_runs.map_as_localized(grid, "stand_ins"), frame)
+    assert np.hypot(*as_corner.at(truth)[:2]) == pytest.approx(0.5 * math.hypot(0.05, 0.05), abs=0.01)
 
 
 def test_an_estimate_is_judged_against_the_map_when_given_its_displacement():

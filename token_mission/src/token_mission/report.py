@@ -93,7 +93,7 @@ def summary_lines(report):
 
 
 def scores_against_map(run, found, world, grid, start):
-    """Phase 1's token scores against where the saved map puts each true token.
+    """Phase 1's token scores against where the saved map (as amcl reads it) puts each true token.
 
     The world-frame scores (run_metrics) move the truth into the map rigidly, so a map that
     SLAM turned by a degree puts a perfectly registered token 10 cm off at the far end. Phase 2
@@ -175,11 +175,12 @@ def make_report(folder, worlds_dir, world_name=None):
             # The world-frame median and max stay beside the scores against the map.
             in_world = {'error_world_median': report[phase]['error_median'],
                         'error_world_max': report[phase]['error_max']}
-            report[phase].update(scores_against_map(run, found, worlds[names[phase]], grid, start))
+            localized = sim_runs.map_as_localized(grid, run.stack)
+            report[phase].update(scores_against_map(run, found, worlds[names[phase]], localized, start))
             report[phase].update(in_world)
             # Walls the saved map lost: phase 2's planners would drive into them.
             report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
-                worlds[names[phase]], grid.data, grid.origin[:2], grid.resolution, start)]
+                worlds[names[phase]], localized.data, localized.origin[:2], localized.resolution, start)]
         if phase == 'phase2':
             report[phase].update(tour_figures(run, in_map, folder))
         layers.trajectories.append(('phase %s true path' % phase[-1], pieces))
