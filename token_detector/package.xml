@@ -7,10 +7,13 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>grid_move_base</exec_depend>
   <exec_depend>map_files</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>pixy_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

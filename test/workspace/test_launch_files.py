@@ -24,11 +24,13 @@ MISSING_HERE = {
 ROBOT = [('launch/robot_bringup.launch', []), ('token_bringup/launch/camera.launch', [])]
 REMOTE = [
     ('launch/remote_phase1.launch', ['num_tokens:=3']),
+    ('launch/remote_phase1.launch', ['num_tokens:=3', 'search_driver:=move_base']),
     ('launch/remote_phase2.launch', []),
     ('token_detector/launch/custom_slam.launch', []),
     ('token_detector/launch/token_detector.launch', ['num_tokens:=3']),
     ('token_detector/launch/image_viewer.launch', []),
     ('token_inspector/launch/custom_navigation.launch', []),
+    ('token_inspector/launch/move_base.launch', []),
     ('token_inspector/launch/find_path.launch', []),
     ('token_inspector/launch/scheduler.launch', []),
     ('token_inspector/launch/token_inspector.launch', []),
@@ -67,9 +69,28 @@ def test_the_robot_starts_its_drivers():
 
 def test_the_remote_pc_starts_the_real_navigation():
     phase1 = {(n.package, n.type) for n in nodes_of(*REMOTE[0])}
-    phase2 = {(n.package, n.type) for n in nodes_of(*REMOTE[1])}
+    phase2 = {(n.package, n.type) for n in nodes_of(*REMOTE[2])}
     assert ('gmapping', 'slam_gmapping') in phase1
+    phase1_move_base = {(n.package, n.type) for n in nodes_of(*REMOTE[1])}
+    assert {('gmapping', 'slam_gmapping'), ('move_base', 'move_base')} <= phase1_move_base
     assert {('map_server', 'map_server'), ('amcl', 'amcl'), ('move_base', 'move_base')} <= phase2
+
+
+def test_phase_1_in_the_simulator_drives_with_the_phase_2_move_base_on_either_stack():
+    args = ['num_tokens:=3', 'output_dir:=/tmp/unused', 'search_driver:=move_base']
+    real = nodes_of('launch/sim_phase1.launch', args)
+    stand_ins = nodes_of('launch/sim_phase1.launch', args + ['stack:=stand_ins'])
+    assert ('move_base', 'move_base') in {(n.package, n.type) for n in real}
+    assert ('grid_move_base', 'move_base') in {(n.package, n.type) for n in stand_ins}
+    phase1 = params_of('launch/sim_phase1.launch', args)
+    assert phase1['/token_detector/search_driver'] == 'move_base'
+    assert phase1['/move_base/DWAPlannerROS/forward_point_distance'] == 0.1   # phase 2's parameters
+    # ...but its costmaps stop between goals: the mapping round trip has none, and gmapping needs the CPU.
+    assert phase1['/move_base/shutdown_costmaps'] is True
+    assert params_of('token_inspector/launch/custom_navigation.launch', [])['/move_base/shutdown_costmaps'] is False
+    # By default the search drives in the detector, and no move_base runs in phase 1.
+    default = nodes_of('launch/sim_phase1.launch', args[:2])
+    assert not {n.type for n in default} & {'move_base'}
 
 
 def test_the_camera_runs_as_the_seed_set_it_up():

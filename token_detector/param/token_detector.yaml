@@ -65,10 +65,8 @@ raspicam:
   ranges: [[[0, 50, 100], [15, 255, 255]], [[165, 50, 100], [180, 255, 255]]]
 
 # Beyond the seed: camera detections are remembered in the map frame in both
-# phases, and the search drives to each place a token was seen (on the SLAM
-# map, with grid_move_base's planner and local controller in this node)
-# instead of a second wall-following round trip. enabled: false searches as
-# the seed did.
+# phases, and the search drives to each place a token was seen instead of a
+# second wall-following round trip. enabled: false searches as the seed did.
 sightings:
   merge_distance: 0.20      # detections this near one another are one token
   min_detections: 3         # camera frames before a sighting counts
@@ -77,10 +75,21 @@ sightings:
 revisit_sighting:
   enabled: true
   snap_radius: 0.3          # m; a sighting next to a wall moves this far at most to a reachable goal
-  resume_after: 0.5         # s of other behaviours after which the goal is sent afresh
+  # A drive is given up when its way left along the corridors has not shrunk by
+  # progress_distance in progress_time (as the inspector's move_base tries).
+  progress_time: 30.0       # s
+  progress_distance: 0.5    # m
+
+# What drives to the sightings: in_process, grid_move_base's planner and local
+# controller in this node, on the SLAM map; move_base, the move_base action (a
+# move_base beside the SLAM, as in phase 2; without one, the search follows walls).
+# in_process is the default: measured on the lab world, see the README.
+search_driver: in_process
+in_process_navigator:
+  resume_after: 0.5         # s of other behaviours after which the goal is planned afresh
   max_speed: 0.22           # m/s, the Burger's (move_base's speed in phase 2)
   # The navigator runs in this node's control loop: fewer rollouts than
-  # move_base's 12 x 15 and rarer replans keep a step short (see RevisitSighting).
+  # move_base's 12 x 15 and rarer replans keep a step short (see in_process_goals).
   vx_samples: 6
   vth_samples: 9
   planner_period: 10.0      # s between replans (and whenever the robot strays from the plan)

@@ -19,19 +19,18 @@
     <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
     <include file="$(find turtlebot3_navigation)/launch/amcl.launch"/>
     <rosparam ns="amcl" command="load" file="$(find token_inspector)/param/amcl.yaml"/>
-    <include file="$(find turtlebot3_navigation)/launch/move_base.launch">
-      <arg name="model" value="$(arg model)"/>
-      <arg name="move_forward_only" value="$(arg move_forward_only)"/>
-    </include>
-    <rosparam ns="move_base" command="load" file="$(find token_inspector)/param/move_base.yaml"/>
   </group>
   <group if="$(eval stack == 'stand_ins')">
     <include file="$(find map_files)/launch/map_server.launch">
       <arg name="map_file" value="$(arg map_file)"/>
     </include>
     <include file="$(find particle_localization)/launch/amcl.launch"/>
-    <include file="$(find grid_move_base)/launch/move_base.launch"/>
   </group>
+  <include file="$(find token_inspector)/launch/move_base.launch">
+    <arg name="stack" value="$(arg stack)"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="move_forward_only" value="$(arg move_forward_only)"/>
+  </include>
 
   <node if="$(arg open_rviz)" pkg="rviz" type="rviz" name="rviz_phase2"
         args="-d $(find token_inspector)/rviz/phase2.rviz"/>

@@ -1,5 +1,6 @@
-# move_base parameters of phase 2, loaded over turtlebot3_navigation's (costmap_common,
-# global/local costmap, move_base and DWA parameters of the Burger). (seed) marks the seed's values.
+# move_base parameters of both phases (phase 1's search drives with move_base too), loaded over
+# turtlebot3_navigation's (costmap_common, global/local costmap, move_base and DWA parameters
+# of the Burger). (seed) marks the seed's values.
 base_global_planner: global_planner/GlobalPlanner   # (seed)
 # (seed) the global costmap keeps paths off the walls with steep costs close to them; the
 # local one sees a broad band around them, so DWA slows down before a wall, yet plans in

@@ -1,7 +1,8 @@
 """Phase 1 behaviours and the subsumption arbiter that picks one per step.
 
 Each behaviour has ``applicable(percepts) -> bool`` and
-``act(percepts) -> (linear, angular)``. The arbiter runs the first applicable
+``act(percepts) -> (linear, angular)`` (RevisitSighting: None while move_base
+drives, and ``terminate()``). The arbiter runs the first applicable
 behaviour of its ordered list; the two lists (mapping round trip, token
 search) are spelled out in ``mapping_behaviours`` and ``search_behaviours``.
 
@@ -12,9 +13,9 @@ token from its near edge to its far edge, and the midpoint of the first and
 last sighting is the token centre. The camera only steers the robot there.
 
 Beyond the seed, the search list has RevisitSighting between the camera's
-MoveTowardsToken and the wall follower: it drives, on the SLAM map, to the
-places where the camera saw tokens during the mapping round trip (and since),
-so the wall follower only runs once every sighting is settled.
+MoveTowardsToken and the wall follower: it has move_base drive to the places
+where the camera saw tokens during the mapping round trip (and since), so
+the wall follower only runs once every sighting is settled.
 """
 
 import math
@@ -22,12 +23,11 @@ import math
 import numpy as np
 
 from current_pos.planar import compose, inverse
-from grid_move_base.costmap import INSCRIBED, LETHAL
+from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
 from grid_move_base.geodesic import costmap_free_space, distance_at, geodesic_distances
-from grid_move_base.navigator import ACTIVE, Navigator
 
-from token_detector.percepts import BASE_SCAN
 from token_detector.pixy_detector import PIXY_FORWARD
+from token_detector.progress import ProgressWatch
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
 from token_detector.wall_following import (FindWall, WallFollower, WallFollowingParams, clamp,
                                            limit_command)
@@ -41,13 +41,27 @@ class Arbiter(object):
         self.active = None
 
     def step(self, percepts):
-        """(linear, angular) of the first applicable behaviour; it is kept in ``active``."""
+        """The command of the first applicable behaviour; it is kept in ``active``.
+
+        (linear, angular), or None while the behaviour has move_base drive.
+        """
         for behaviour in self.behaviours:
             if behaviour.applicable(percepts):
-                self.active = behaviour
+                self._switch_to(behaviour)
                 return behaviour.act(percepts)
-        self.active = None
+        self._switch_to(None)
         return 0.0, 0.0
+
+    def stop(self):
+        """No behaviour drives any more."""
+        self._switch_to(None)
+
+    def _switch_to(self, behaviour):
+        # A behaviour that started something outside the node (a move_base goal) has a
+        # terminate() that stops it once another behaviour takes over.
+        if self.active is not None and self.active is not behaviour and hasattr(self.active, "terminate"):
+            self.active.terminate()
+        self.active = behaviour
 
 
 def pixy_view_point(pose, forward=PIXY_FORWARD):
@@ -324,114 +338,106 @@ def open_point_near(costmap, x, y, radius):
     return costmap.cell_to_world(int(rr.flat[best]), int(cc.flat[best]))
 
 
-# The LDS-01 returns nothing nearer than 12 cm, and the footprint's edge is
-# 10.5 cm from it: a wall the robot touches, or all but touches, is missing
-# from the scan. The map's walls stand in for it there.
-BLIND_RANGE = 0.13
-
-
-def blind_zone_walls(costmap, lidar, reference, blind_range=BLIND_RANGE):
-    """The costmap's obstacle cells within blind_range of the LiDAR's map (x, y).
-
-    Each cell is its point nearest the LiDAR: the wall's face lies somewhere
-    in the cell, and the cell's centre may be half its diagonal (3.5 cm)
-    beyond the face, more than the controller's margin. As points in the
-    base frame at the map pose reference, the frame the scan's points are
-    in (its pose when taken).
-    """
-    row, col = costmap.world_to_cell(lidar[0], lidar[1])
-    reach = int(math.ceil(blind_range / costmap.resolution)) + 1
-    rows = np.arange(max(row - reach, 0), min(row + reach + 1, costmap.shape[0]))
-    cols = np.arange(max(col - reach, 0), min(col + reach + 1, costmap.shape[1]))
-    rr, cc = np.meshgrid(rows, cols, indexing="ij")
-    walls = costmap.costs[rr, cc] == LETHAL
-    xs, ys = costmap.cell_to_world(rr[walls], cc[walls])
-    half = 0.5 * costmap.resolution
-    xs, ys = np.clip(lidar[0], xs - half, xs + half), np.clip(lidar[1], ys - half, ys + half)
-    near = np.hypot(xs - lidar[0], ys - lidar[1]) <= blind_range
-    dx, dy = xs[near] - reference[0], ys[near] - reference[1]
-    c, s = math.cos(reference[2]), math.sin(reference[2])
-    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=1)
+# States of a GoalClient's goal.
+GOAL_ACTIVE, GOAL_REACHED, GOAL_FAILED = "active", "reached", "failed"
 
 
 class RevisitSighting(object):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
     The pending sighting (token_detector.sightings) nearest along the
-    corridors becomes the goal of a grid_move_base Navigator, the move_base
-    stand-in's planner and local controller run in this process, on the SLAM
-    map. Nearest in a straight line would not do: on the lab world the token
-    closest to the start that way is 12 m round by the corridors. On the way the
-    camera sees the token again and MoveTowardsToken, higher in the list,
-    takes over. A drive that ends without a token registered there (the
-    robot arrived, or the navigator gave up: no path, stuck) is an attempt
-    on the sighting; Sightings drops it after its max_attempts.
+    corridors of the SLAM map becomes the goal of goals, a GoalClient: the
+    move_base stand-in's navigator in this node (InProcessGoals, the default)
+    or the move_base action (MoveBaseGoals). Nearest in a straight line would
+    not do: on the lab world the token closest to the start that way is 12 m
+    round by the corridors. On the way the camera sees the token again and
+    MoveTowardsToken, higher in the list, takes over: the arbiter then
+    terminates this behaviour, which cancels the goal, and a later turn sends
+    it again. A goal that ends without a token registered there (arrived, or
+    given up: no plan, stuck) is an attempt on the sighting; Sightings drops
+    it after its max_attempts. So is a goal whose way left along the
+    corridors has not shrunk by progress_distance (m) in progress_time (s)
+    (token_detector.progress): it is cancelled.
 
     The goal is the sighting itself or, next to a wall, the nearest point
-    within snap_radius where the robot's centre may be. While higher
-    behaviours drive, the navigator's clocks (replanning, progress) stand
-    still, so after a break of more than resume_after seconds the goal is
-    sent afresh, on the latest map. The navigator sees the scan and, where
-    the LiDAR is blind (BLIND_RANGE), the map's walls. max_speed caps the navigator's forward
-    speed (the Burger's 0.22 m/s, as move_base drives in phase 2);
-    control_period is the navigator's time step when it (re)starts.
+    within snap_radius where the robot's centre may be, facing the way from
+    the robot, so that the camera looks on along it.
 
-    A plan stalls the control loop: the step that planned stops the robot,
-    its percepts being that much older, and the gap after it is no break.
-    Before, at 4x on a loaded machine, each plan's gap (2-3 s of sim time)
-    sent the goal afresh, which planned again: the robot drove in 0.5 s
-    jerks, each on a command the OpenCR kept for its 0.5 s timeout, and came
-    within 1 cm of a wall end.
-
-    The navigator runs in the control loop, which at the simulator's 6x
-    must take under 17 ms a step, while the camera and the Pixy share the
-    node: move_base's 12 x 15 rollouts took 10 ms a step in the median and
-    43 ms in the 90th percentile on the lab map, 6 x 9 take 2.5 and 9 ms
-    (vx_samples, vth_samples), with the same path. A replan costs 0.1-0.3 s,
-    and the SLAM map hardly changes once mapped, so it replans every
-    planner_period seconds (move_base's 2 s would be a replan every third
-    of a second at 6x) and whenever the robot strays from the plan.
+    A GoalClient has ``available()``, ``send((x, y, yaw), percepts)``,
+    ``drive(percepts)`` (the command, or None while move_base drives on
+    cmd_vel itself), ``state()`` (GOAL_ACTIVE, GOAL_REACHED or GOAL_FAILED)
+    and ``cancel()``; while it is not available, the search goes on by wall
+    following.
     """
 
-    def __init__(self, sightings, snap_radius=0.3, resume_after=0.5, max_speed=0.22,
-                 control_period=0.1, vx_samples=6, vth_samples=9, planner_period=10.0):
+    def __init__(self, sightings, goals, snap_radius=0.3, progress_time=30.0, progress_distance=0.5):
         self.sightings = sightings
+        self.goals = goals
         self.snap_radius = float(snap_radius)
-        self.resume_after = float(resume_after)
-        self.control_period = float(control_period)
-        self.navigator = Navigator(
-            controller_params={"max_vel_x": float(max_speed), "vx_samples": int(vx_samples),
-                               "vth_samples": int(vth_samples)},
-            planner_period=float(planner_period))
+        self.progress = ProgressWatch(progress_time, progress_distance)
         self.target = None
+        self._sent = None       # the target whose goal move_base has
+        self._way = None        # (geodesic field, resolution, origin) of the way to _way_to's goal
+        self._way_to = None
         self._map = None
-        self._last_time = None
-        self._planned = False
+        self._costmap = None
 
     def applicable(self, percepts):
-        if percepts.pose is None or percepts.map is None:
+        if percepts.pose is None or percepts.map is None or not self.goals.available():
             return False
         pending = self.sightings.pending(percepts.tokens)
         if self.target is not None and self.target not in pending:
             self.target = None      # registered meanwhile
         if self.target is None and pending:
-            self._use_map(percepts.map)
-            self.target = self._nearest(pending, percepts.pose)
-            self._last_time = None
+            self.target = self._nearest(pending, percepts)
         return self.target is not None
 
-    def _use_map(self, slam_map):
+    def act(self, percepts):
+        if self._sent is not self.target:
+            self._send(percepts)
+        command = self.goals.drive(percepts)
+        way_left = distance_at(self._way[0], self._way[1], self._way[2], percepts.pose[:2])
+        if math.isfinite(way_left):
+            self.progress.update(way_left, percepts.time)
+        if self.goals.state() == GOAL_ACTIVE:
+            if not self.progress.stalled(percepts.time):
+                return command
+            self.terminate()
+        self.target.attempts += 1
+        self.target = self._sent = None
+        return 0.0, 0.0
+
+    def _send(self, percepts):
+        costmap = self._costmap_of(percepts.map)
+        goal = self._goal_point(self.target, costmap)
+        pose = percepts.pose
+        self.goals.send((goal[0], goal[1], math.atan2(goal[1] - pose[1], goal[0] - pose[0])), percepts)
+        if self._way_to is not self.target:
+            free, origin = costmap_free_space(costmap)
+            self._way = (geodesic_distances(free, costmap.resolution, origin, goal), costmap.resolution, origin)
+            self._way_to = self.target
+        self._sent = self.target
+        self.progress.reset()
+
+    def terminate(self):
+        """Another behaviour drives: move_base must stop driving this goal."""
+        if self._sent is not None:
+            self.goals.cancel()
+            self._sent = None
+
+    def _costmap_of(self, slam_map):
         if slam_map is not self._map:
             self._map = slam_map
-            self.navigator.set_map(slam_map.data, slam_map.resolution, slam_map.origin)
+            self._costmap = costmap_from_occupancy(slam_map.data, slam_map.resolution, slam_map.origin)
+        return self._costmap
 
-    def _goal_point(self, sighting):
-        return open_point_near(self.navigator.costmap, sighting.x, sighting.y,
-                               self.snap_radius) or (sighting.x, sighting.y)
+    def _goal_point(self, sighting, costmap):
+        return open_point_near(costmap, sighting.x, sighting.y, self.snap_radius) or (sighting.x, sighting.y)
 
-    def _nearest(self, pending, pose):
+    def _nearest(self, pending, percepts):
         """The sighting nearest along the corridors (in a straight line when none is reachable)."""
-        costmap = self.navigator.costmap
+        costmap = self._costmap_of(percepts.map)
+        pose = percepts.pose
         start = open_point_near(costmap, pose[0], pose[1], self.snap_radius)
         distances = {}
         if start is not None:
@@ -439,38 +445,8 @@ class RevisitSighting(object):
             field = geodesic_distances(free, costmap.resolution, origin, start)
             for sighting in pending:
                 distances[sighting] = distance_at(field, costmap.resolution, origin,
-                                                  self._goal_point(sighting))
+                                                  self._goal_point(sighting, costmap))
         return min(pending, key=lambda s: (distances.get(s, math.inf), s.distance(pose[0], pose[1])))
-
-    def act(self, percepts):
-        now = percepts.time
-        plan = self.navigator.plan
-        if self._last_time is None or (now - self._last_time > self.resume_after and not self._planned):
-            self._send_goal(percepts)
-            dt = self.control_period
-        else:
-            dt = self.control_period if self._planned else now - self._last_time
-        self._last_time = now
-        command = (0.0, 0.0)
-        if self.navigator.state == ACTIVE:
-            pose = percepts.pose
-            lidar = compose(pose, BASE_SCAN)
-            blind = blind_zone_walls(self.navigator.costmap, lidar, percepts.scan_pose or pose)
-            command = self.navigator.update(pose, np.vstack([percepts.obstacles, blind]), now, dt,
-                                            percepts.scan_pose)
-        if self.navigator.state != ACTIVE:
-            self.target.attempts += 1
-            self.target = None
-            return 0.0, 0.0
-        self._planned = self.navigator.plan is not plan
-        return (0.0, 0.0) if self._planned else command
-
-    def _send_goal(self, percepts):
-        self._use_map(percepts.map)
-        goal = self._goal_point(self.target)
-        pose = percepts.pose
-        yaw = math.atan2(goal[1] - pose[1], goal[0] - pose[0])
-        self.navigator.set_goal((goal[0], goal[1], yaw), pose, percepts.time)
 
 
 def mapping_behaviours(wall_params, monitor):
@@ -479,17 +455,17 @@ def mapping_behaviours(wall_params, monitor):
 
 
 def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
-                      move_towards=None, sightings=None, revisit=None):
+                      move_towards=None, sightings=None, goals=None, revisit=None):
     """The token search, highest priority first.
 
     step_onto, move_towards, revisit: keyword arguments of StepOntoToken,
     MoveTowardsToken and RevisitSighting (e.g. from the parameter file).
-    sightings: the camera's Sightings to revisit; None searches as the seed
-    did, by wall following alone.
+    sightings: the camera's Sightings to revisit with move_base through goals
+    (a GoalClient); None searches as the seed did, by wall following alone.
     """
     token_pass = TokenPass(pass_distance)
     step = StepOntoToken(token_pass, **(step_onto or {}))
-    revisit = None if sightings is None else RevisitSighting(sightings, **(revisit or {}))
+    revisit = None if sightings is None else RevisitSighting(sightings, goals, **(revisit or {}))
     return [behaviour for behaviour in (
         step,
         CaptureToken(token_pass, registry, pixy_forward=step.pixy_forward),

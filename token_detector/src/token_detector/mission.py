@@ -9,8 +9,9 @@ the node only has to publish, print and save:
 - SEARCHING: the token search behaviours; a ``TOKEN_REGISTERED`` event for
   every new token (the registry has already written the token file).
   Beyond the seed, the camera's sightings are remembered in both phases and
-  the search drives to them (RevisitSighting); ``revisit_sighting: enabled:
-  false`` in the parameters searches by wall following alone, as the seed.
+  the search has move_base drive to them (RevisitSighting, through goals);
+  ``revisit_sighting: enabled: false`` in the parameters, or no goals,
+  searches by wall following alone, as the seed.
 - DONE once ``num_tokens`` tokens are registered: the robot stands still.
 """
 
@@ -61,9 +62,10 @@ class TokenMission(object):
     registry: token_registry.TokenRegistry (it writes the token file).
     params: mapping of PARAM_SECTIONS to keyword arguments (see load_params).
     skip_roundtrip: start searching at once (the map exists already).
+    goals: RevisitSighting's GoalClient (move_base), or None.
     """
 
-    def __init__(self, num_tokens, registry, params=None, skip_roundtrip=False):
+    def __init__(self, num_tokens, registry, params=None, skip_roundtrip=False, goals=None):
         if num_tokens < 1:
             raise ValueError("num_tokens must be at least 1, got %r" % num_tokens)
         params = params or {}
@@ -77,7 +79,8 @@ class TokenMission(object):
         self.search = Arbiter(search_behaviours(
             wall_params, registry, step_onto=params.get("step_onto_token"),
             move_towards=params.get("move_towards_token"),
-            sightings=self.sightings if revisit.pop("enabled", True) else None, revisit=revisit,
+            sightings=self.sightings if revisit.pop("enabled", True) and goals is not None else None,
+            goals=goals, revisit=revisit,
             **params.get("token_pass", {})))
         self.phase = SEARCHING if skip_roundtrip else MAPPING
 
@@ -106,6 +109,7 @@ class TokenMission(object):
         if len(self.registry) > before:
             events.append(TOKEN_REGISTERED)
         if len(self.registry) >= self.num_tokens:
+            self.search.stop()
             self.phase = DONE
             events.append(FINISHED)
             command = (0.0, 0.0)

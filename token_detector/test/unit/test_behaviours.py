@@ -8,11 +8,10 @@ import pytest
 from current_pos.planar import compose, inverse
 from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
 from map_files.map_io import OccupancyMap
-from token_detector.behaviours import (BLIND_RANGE, Arbiter, CaptureToken, MoveTowardsToken,
-                                       RevisitSighting, StepOntoToken, TokenPass,
-                                       blind_zone_walls, mapping_behaviours, open_point_near,
-                                       search_behaviours)
-from token_detector.percepts import BASE_SCAN, Detection, Percepts, WallPoint
+from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,
+                                       MoveTowardsToken, RevisitSighting, StepOntoToken, TokenPass,
+                                       mapping_behaviours, open_point_near, search_behaviours)
+from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.token_registry import Token, TokenRegistry
@@ -294,9 +293,34 @@ def seen(sightings, x, y, times=3):
         sightings.add(x, y)
 
 
-def test_revisit_sighting_needs_a_map_and_a_pending_sighting():
+class Goals(object):
+    """A GoalClient that records the goals; state is what move_base would say of the last."""
+
+    def __init__(self, available=True):
+        self.is_available = available
+        self.sent, self.cancels, self.goal_state = [], 0, GOAL_ACTIVE
+
+    def available(self):
+        return self.is_available
+
+    def send(self, goal, percepts):
+        self.sent.append(goal)
+        self.goal_state = GOAL_ACTIVE
+
+    def drive(self, percepts):
+        return None
+
+    def state(self):
+        return self.goal_state
+
+    def cancel(self):
+        self.cancels += 1
+
+
+def test_revisit_sighting_needs_a_map_a_pending_sighting_and_move_base():
     sightings = Sightings()
-    revisit = RevisitSighting(sightings)
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals)
     corridor = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map())
     assert not revisit.applicable(corridor)
     seen(sightings, 2.0, 0.0, times=1)
@@ -304,6 +328,9 @@ def test_revisit_sighting_needs_a_map_and_a_pending_sighting():
     seen(sightings, 2.5, 0.0)
     seen(sightings, 2.0, 0.0)
     assert not revisit.applicable(Percepts(pose=(0.3, 0.0, 0.0)))
+    goals.is_available = False
+    assert not revisit.applicable(corridor)
+    goals.is_available = True
     assert revisit.applicable(corridor)
     assert (revisit.target.x, revisit.target.y) == (2.0, 0.0)     # the nearest
     corridor.tokens = [registered(2.02, 0.01)]
@@ -312,35 +339,67 @@ def test_revisit_sighting_needs_a_map_and_a_pending_sighting():
     assert not revisit.applicable(corridor)
 
 
-def test_revisit_sighting_drives_along_the_corridor_to_it():
+def test_revisit_sighting_sends_one_goal_facing_on_and_lets_move_base_drive():
     sightings = Sightings()
     seen(sightings, 2.0, 0.0)
-    revisit = RevisitSighting(sightings)
-    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(), time=10.0)
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals)
+    snapshot = Percepts(pose=(0.3, -0.1, 0.0), map=corridor_map())
     assert revisit.applicable(snapshot)
-    linear = 0.0
-    for step in range(5):
-        snapshot.time = 10.0 + 0.1 * step
-        linear, angular = revisit.act(snapshot)
-    assert linear > 0.0 and abs(angular) < 0.5
-    assert sightings.sightings[0].attempts == 0
+    for _ in range(3):
+        assert revisit.act(snapshot) is None
+    (x, y, yaw), = goals.sent
+    assert (x, y) == (2.0, 0.0) and yaw == pytest.approx(math.atan2(0.1, 1.7))
+    goals.goal_state = GOAL_REACHED     # there, and no token registered: an attempt
+    assert revisit.act(snapshot) == (0.0, 0.0)
+    assert sightings.sightings[0].attempts == 1 and revisit.target is None
 
 
-def test_a_step_that_planned_stops_and_its_stall_is_no_break():
-    # A plan takes 0.1-0.3 s: seconds of sim time at 4x on a loaded machine.
+def test_a_failed_goal_counts_as_an_attempt():
+    sightings = Sightings(max_attempts=1)
+    seen(sightings, 2.0, 0.0)
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(closed_at=1.0))
+    assert revisit.applicable(snapshot)
+    revisit.act(snapshot)
+    goals.goal_state = GOAL_FAILED
+    assert revisit.act(snapshot) == (0.0, 0.0)
+    assert sightings.sightings[0].attempts == 1 and revisit.target is None
+    assert not revisit.applicable(snapshot)
+
+
+def test_a_goal_the_robot_gets_nowhere_on_is_cancelled_as_an_attempt():
     sightings = Sightings()
     seen(sightings, 2.0, 0.0)
-    revisit = RevisitSighting(sightings, resume_after=0.5)
-    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(), time=10.0)
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals, progress_time=30.0, progress_distance=0.5)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(), time=100.0)
     assert revisit.applicable(snapshot)
-    assert revisit.act(snapshot) == (0.0, 0.0)      # its percepts are as old as the plan took
-    plan = revisit.navigator.plan
-    snapshot.time = 12.5
-    linear, _ = revisit.act(snapshot)
-    assert revisit.navigator.plan is plan and linear > 0.0
-    # A break after a step that did not plan (another behaviour drove) sends the goal afresh.
-    snapshot.time = 14.0
-    assert revisit.act(snapshot) == (0.0, 0.0) and revisit.navigator.plan is not plan
+    for step in range(300):     # DWA shuttling 0.9 m back and forth
+        snapshot.pose, snapshot.time = (0.3 + 0.9 * (step % 2), 0.0, 0.0), 100.0 + 0.1 * step
+        assert revisit.act(snapshot) is None
+    snapshot.time = 130.2      # 30 s after it came 0.9 m nearer
+    assert revisit.act(snapshot) == (0.0, 0.0)
+    assert goals.cancels == 1 and sightings.sightings[0].attempts == 1 and revisit.target is None
+
+
+def test_a_behaviour_taking_over_cancels_the_goal_and_the_next_turn_sends_it_afresh():
+    sightings = Sightings()
+    seen(sightings, 2.0, 0.0)
+    goals = Goals()
+    camera = Fixed(False, (0.1, 0.0))
+    arbiter = Arbiter([camera, RevisitSighting(sightings, goals)])
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map())
+    assert arbiter.step(snapshot) is None and len(goals.sent) == 1
+    camera._applicable = True
+    assert arbiter.step(snapshot) == (0.1, 0.0) and goals.cancels == 1
+    arbiter.step(snapshot)
+    assert goals.cancels == 1       # cancelled once
+    camera._applicable = False
+    assert arbiter.step(snapshot) is None and len(goals.sent) == 2
+    arbiter.stop()
+    assert goals.cancels == 2
 
 
 def test_revisit_sighting_picks_the_nearest_along_the_corridors():
@@ -350,20 +409,9 @@ def test_revisit_sighting_picks_the_nearest_along_the_corridors():
     sightings = Sightings()
     seen(sightings, 0.3, 0.55)      # 0.8 m away through the wall, 5 m round it
     seen(sightings, 2.0, -0.25)     # 1.7 m along the corridor
-    revisit = RevisitSighting(sightings)
+    revisit = RevisitSighting(sightings, Goals())
     assert revisit.applicable(Percepts(pose=(0.3, -0.25, 0.0), map=u_map))
     assert (revisit.target.x, revisit.target.y) == (2.0, -0.25)
-
-
-def test_an_unreachable_sighting_counts_as_an_attempt():
-    sightings = Sightings(max_attempts=1)
-    seen(sightings, 2.0, 0.0)
-    revisit = RevisitSighting(sightings)
-    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map(closed_at=1.0), time=1.0)
-    assert revisit.applicable(snapshot)
-    assert revisit.act(snapshot) == (0.0, 0.0)
-    assert sightings.sightings[0].attempts == 1 and revisit.target is None
-    assert not revisit.applicable(snapshot)
 
 
 def test_a_sighting_at_a_wall_is_approached_from_where_the_robot_fits():
@@ -375,55 +423,6 @@ def test_a_sighting_at_a_wall_is_approached_from_where_the_robot_fits():
 
 
 def test_search_revisits_sightings_between_the_camera_and_the_wall_follower():
-    search = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=Sightings())
+    search = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=Sightings(), goals=Goals())
     assert [type(b) for b in search] == [StepOntoToken, CaptureToken, MoveTowardsToken,
                                          RevisitSighting, WallFollower, FindWall]
-
-
-def scan_of(slam_map, pose, range_min=0.12):
-    """Base-frame points of the map's walls the LiDAR at pose would return (not nearer than range_min)."""
-    rows, cols = np.nonzero(slam_map.data == 100)
-    xs = slam_map.origin[0] + (cols + 0.5) * slam_map.resolution
-    ys = slam_map.origin[1] + (rows + 0.5) * slam_map.resolution
-    lx, ly, _ = compose(pose, BASE_SCAN)
-    seen = np.hypot(xs - lx, ys - ly) >= range_min
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    dx, dy = xs[seen] - pose[0], ys[seen] - pose[1]
-    return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=1)
-
-
-def test_walls_the_lidar_cannot_see_come_from_the_map():
-    slam_map = corridor_map()
-    costmap = costmap_from_occupancy(slam_map.data, 0.05, slam_map.origin)
-    # LiDAR 8.5 cm below the top wall's cells (y = 0.3 to 0.35): each is its lower edge.
-    near = blind_zone_walls(costmap, (1.0, 0.215), (1.032, 0.215, 0.0))
-    assert len(near) and np.all(np.hypot(near[:, 0] + 0.032, near[:, 1]) <= BLIND_RANGE + 1e-9)
-    assert np.allclose(near[:, 1], 0.085)
-    assert np.abs(near[:, 0] + 0.032).min() < 1e-9     # straight above it
-    # 11 cm below them: the cells' centres would be out of range, their edges are not.
-    assert len(blind_zone_walls(costmap, (1.0, 0.19), (1.032, 0.19, 0.0)))
-    assert len(blind_zone_walls(costmap, (1.0, 0.0), (1.032, 0.0, 0.0))) == 0
-
-
-def test_revisit_sighting_shows_the_navigator_the_walls_the_lidar_cannot_see():
-    # Lab world, 2142 s into a search: a wall corner 12 cm from the LiDAR,
-    # inside the LDS-01's minimum range, was missing from the scan and the
-    # local controller drove into it.
-    slam_map = corridor_map()
-    sightings = Sightings()
-    seen(sightings, 2.5, 0.0)
-    revisit = RevisitSighting(sightings)
-    seen_by_navigator = []
-    update = revisit.navigator.update
-    revisit.navigator.update = lambda pose, obstacles, *others: (
-        seen_by_navigator.append(obstacles), update(pose, obstacles, *others))[1]
-    # LiDAR 9 cm from the face of the top wall (its cells span y = 0.3 to 0.35).
-    pose = (0.8, 0.21, 0.0)
-    scan = scan_of(slam_map, pose)
-    snapshot = Percepts(pose=pose, map=slam_map, obstacles=scan)
-    assert revisit.applicable(snapshot)
-    revisit.act(snapshot)
-    (obstacles,) = seen_by_navigator
-    extra = obstacles[len(scan):]
-    assert len(extra) and np.allclose(extra[:, 1], 0.09)
-    assert np.all(np.hypot(extra[:, 0] + 0.032, extra[:, 1]) <= BLIND_RANGE + 1e-9)

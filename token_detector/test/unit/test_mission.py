@@ -8,6 +8,7 @@ import pytest
 from closed_loop import MissionLoop
 from current_pos.planar import compose, inverse
 from labyrinth_sim.world_map import world_occupancy_map
+from token_detector.in_process_goals import InProcessGoals
 from token_detector.mission import (DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE,
                                     SEARCHING, TOKEN_REGISTERED, TokenMission, load_params)
 from token_detector.percepts import Percepts, WallPoint
@@ -68,6 +69,8 @@ def test_parameter_file_matches_the_code_defaults():
         everything = yaml.safe_load(stream)
     assert PixycamDetector(**everything["pixy"]).empty_limit == PixycamDetector().empty_limit
     RaspicamDetector(None, **everything["raspicam"])
+    InProcessGoals(**everything["in_process_navigator"])
+    assert everything["search_driver"] == "in_process"
 
 
 def test_bad_parameter_files(tmp_path):
@@ -86,7 +89,7 @@ def test_bad_parameter_files(tmp_path):
 def test_small_world_mission_finds_every_token_once_and_precisely(tmp_path):
     loop = MissionLoop("small")
     registry = TokenRegistry(str(tmp_path / "token_positions.json"))
-    mission = TokenMission(len(loop.world.tokens), registry)
+    mission = TokenMission(len(loop.world.tokens), registry, goals=InProcessGoals())
     events = []
     while mission.phase != DONE and loop.robot.time < 600.0:
         step = mission.step(loop.percepts())
@@ -119,7 +122,7 @@ def test_lab_world_token_past_a_wall_end_is_reached_without_touching_the_wall():
     registry = TokenRegistry()
     registry.tokens = [Token(name, x, y, 0.0, False)
                        for name, (x, y) in enumerate(LAB_REGISTERED)]
-    mission = TokenMission(len(loop.world.tokens), registry, skip_roundtrip=True)
+    mission = TokenMission(len(loop.world.tokens), registry, skip_roundtrip=True, goals=InProcessGoals())
     poses = []
     while loop.robot.time < 60.0 and loop.robot.bumps == 0:
         loop.step(mission.step(loop.percepts()).command)
@@ -139,13 +142,13 @@ def test_lab_world_search_drives_to_a_token_the_mapping_round_trip_saw():
     # search plans its way there on the map instead of following walls (and
     # takes the tokens its camera sees on the way).
     loop = MissionLoop("lab")
+    slam_map = world_occupancy_map(loop.world, frame=loop.world.start)
     registry = TokenRegistry()
-    mission = TokenMission(len(loop.world.tokens), registry, skip_roundtrip=True)
+    mission = TokenMission(len(loop.world.tokens), registry, skip_roundtrip=True, goals=InProcessGoals())
     truth = dict((t.name, compose(inverse(loop.world.start), (t.x, t.y, 0.0)))
                  for t in loop.world.tokens)
     for _ in range(3):
         mission.sightings.add(truth[6][0] + 0.03, truth[6][1] - 0.02)
-    slam_map = world_occupancy_map(loop.world, frame=loop.world.start)
     behaviours, found = set(), set()
     while 6 not in found and loop.robot.time < 200.0:
         step = mission.step(loop.percepts(map=slam_map, time=loop.robot.time))
@@ -158,3 +161,12 @@ def test_lab_world_search_drives_to_a_token_the_mapping_round_trip_saw():
             found.add(name)
     assert 6 in found and loop.robot.bumps == 0
     assert "RevisitSighting" in behaviours and "WallFollower" not in behaviours
+
+
+def test_without_goals_the_search_follows_walls_as_the_seed():
+    loop = MissionLoop("lab")
+    mission = TokenMission(len(loop.world.tokens), TokenRegistry(), skip_roundtrip=True)
+    for _ in range(3):
+        mission.sightings.add(1.0, 1.0)
+    snapshot = loop.percepts(map=world_occupancy_map(loop.world, frame=loop.world.start))
+    assert mission.step(snapshot).behaviour in ("WallFollower", "FindWall")
