@@ -2,9 +2,10 @@
 
 Each behaviour has ``applicable(percepts) -> bool`` and
 ``act(percepts) -> (linear, angular)`` (RevisitSighting: None while move_base
-drives, and ``terminate()``). The arbiter runs the first applicable
-behaviour of its ordered list; the two lists (mapping round trip, token
-search) are spelled out in ``mapping_behaviours`` and ``search_behaviours``.
+drives, and ``terminate()`` for when the arbiter leaves it). The arbiter runs
+the first applicable behaviour of its ordered list; the two lists (mapping
+round trip, token search) are spelled out in ``mapping_behaviours`` and
+``search_behaviours``.
 
 Token positions come from the Pixy, not the camera: the Pixy sees a patch
 only ~4 cm long at a known place under the robot's front, so the track of
@@ -13,9 +14,9 @@ token from its near edge to its far edge, and the midpoint of the first and
 last sighting is the token centre. The camera only steers the robot there.
 
 Beyond the seed, the search list has RevisitSighting between the camera's
-MoveTowardsToken and the wall follower: it has move_base drive to the places
-where the camera saw tokens during the mapping round trip (and since), so
-the wall follower only runs once every sighting is settled.
+MoveTowardsToken and the wall follower: it drives, on the SLAM map, to the
+places where the camera saw tokens during the mapping round trip (and since),
+so the wall follower only runs once every sighting is settled.
 """
 
 import math
@@ -376,7 +377,7 @@ class RevisitSighting(object):
         self.snap_radius = float(snap_radius)
         self.progress = ProgressWatch(progress_time, progress_distance)
         self.target = None
-        self._sent = None       # the target whose goal move_base has
+        self._sent = None       # the target whose goal the GoalClient has
         self._way = None        # (geodesic field, resolution, origin) of the way to _way_to's goal
         self._way_to = None
         self._map = None
@@ -420,7 +421,7 @@ class RevisitSighting(object):
         self.progress.reset()
 
     def terminate(self):
-        """Another behaviour drives: move_base must stop driving this goal."""
+        """Another behaviour drives: a move_base must stop driving this goal."""
         if self._sent is not None:
             self.goals.cancel()
             self._sent = None
