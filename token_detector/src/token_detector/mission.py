@@ -9,9 +9,9 @@ the node only has to publish, print and save:
 - SEARCHING: the token search behaviours; a ``TOKEN_REGISTERED`` event for
   every new token (the registry has already written the token file).
   Beyond the seed, the camera's sightings are remembered in both phases and
-  the search has move_base drive to them (RevisitSighting, through goals);
-  ``revisit_sighting: enabled: false`` in the parameters, or no goals,
-  searches by wall following alone, as the seed.
+  the search drives to them (RevisitSighting, through goals: the in-process
+  navigator or move_base); ``revisit_sighting: enabled: false`` in the
+  parameters, or no goals, searches by wall following alone, as the seed.
 - DONE once ``num_tokens`` tokens are registered: the robot stands still.
 """
 
@@ -62,7 +62,7 @@ class TokenMission(object):
     registry: token_registry.TokenRegistry (it writes the token file).
     params: mapping of PARAM_SECTIONS to keyword arguments (see load_params).
     skip_roundtrip: start searching at once (the map exists already).
-    goals: RevisitSighting's GoalClient (move_base), or None.
+    goals: RevisitSighting's GoalClient (InProcessGoals, MoveBaseGoals), or None.
     """
 
     def __init__(self, num_tokens, registry, params=None, skip_roundtrip=False, goals=None):
