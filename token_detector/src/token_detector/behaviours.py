@@ -343,6 +343,23 @@ def open_point_near(costmap, x, y, radius):
 GOAL_ACTIVE, GOAL_REACHED, GOAL_FAILED = "active", "reached", "failed"
 
 
+class SlamCostmap(object):
+    """The inflated costmap of the latest SLAM map, built once per map object.
+
+    A GoalClient whose planner runs elsewhere (move_base) picks and snaps
+    the search's goals on this twin of the costmap there.
+    """
+
+    def __init__(self):
+        self._map = self._costmap = None
+
+    def of(self, slam_map):
+        if slam_map is not self._map:
+            self._map = slam_map
+            self._costmap = costmap_from_occupancy(slam_map.data, slam_map.resolution, slam_map.origin)
+        return self._costmap
+
+
 class RevisitSighting(object):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
@@ -364,7 +381,9 @@ class RevisitSighting(object):
     within snap_radius where the robot's centre may be, facing the way from
     the robot, so that the camera looks on along it.
 
-    A GoalClient has ``available()``, ``send((x, y, yaw), percepts)``,
+    A GoalClient has ``available()``, ``costmap_of(slam_map)`` (the costmap
+    its goals are planned on, kept while the map object stays the same),
+    ``send((x, y, yaw), percepts)``,
     ``drive(percepts)`` (the command, or None while move_base drives on
     cmd_vel itself), ``state()`` (GOAL_ACTIVE, GOAL_REACHED or GOAL_FAILED)
     and ``cancel()``; while it is not available, the search goes on by wall
@@ -380,8 +399,6 @@ class RevisitSighting(object):
         self._sent = None       # the target whose goal the GoalClient has
         self._way = None        # (geodesic field, resolution, origin) of the way to _way_to's goal
         self._way_to = None
-        self._map = None
-        self._costmap = None
 
     def applicable(self, percepts):
         if percepts.pose is None or percepts.map is None or not self.goals.available():
@@ -409,7 +426,7 @@ class RevisitSighting(object):
         return 0.0, 0.0
 
     def _send(self, percepts):
-        costmap = self._costmap_of(percepts.map)
+        costmap = self.goals.costmap_of(percepts.map)
         goal = self._goal_point(self.target, costmap)
         pose = percepts.pose
         self.goals.send((goal[0], goal[1], math.atan2(goal[1] - pose[1], goal[0] - pose[0])), percepts)
@@ -426,18 +443,12 @@ class RevisitSighting(object):
             self.goals.cancel()
             self._sent = None
 
-    def _costmap_of(self, slam_map):
-        if slam_map is not self._map:
-            self._map = slam_map
-            self._costmap = costmap_from_occupancy(slam_map.data, slam_map.resolution, slam_map.origin)
-        return self._costmap
-
     def _goal_point(self, sighting, costmap):
         return open_point_near(costmap, sighting.x, sighting.y, self.snap_radius) or (sighting.x, sighting.y)
 
     def _nearest(self, pending, percepts):
         """The sighting nearest along the corridors (in a straight line when none is reachable)."""
-        costmap = self._costmap_of(percepts.map)
+        costmap = self.goals.costmap_of(percepts.map)
         pose = percepts.pose
         start = open_point_near(costmap, pose[0], pose[1], self.snap_radius)
         distances = {}

@@ -92,13 +92,17 @@ class InProcessGoals(object):
     def available(self):
         return True
 
+    def costmap_of(self, slam_map):
+        if slam_map is not self._map:
+            self._map = slam_map
+            self.navigator.set_map(slam_map.data, slam_map.resolution, slam_map.origin)
+        return self.navigator.costmap
+
     def send(self, goal, percepts):
         if (goal == self._goal and self.navigator.state == ACTIVE and self._last_time is not None
                 and (percepts.time - self._last_time <= self.resume_after or self._planned)):
             return      # a short break: on with the plan
-        if percepts.map is not self._map:
-            self._map = percepts.map
-            self.navigator.set_map(percepts.map.data, percepts.map.resolution, percepts.map.origin)
+        self.costmap_of(percepts.map)
         self.navigator.set_goal(goal, percepts.pose, percepts.time)
         self._goal = goal
         self._last_time = None

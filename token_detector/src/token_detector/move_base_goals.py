@@ -9,7 +9,7 @@ from geometry_msgs.msg import Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 from current_pos.planar import quaternion_from_yaw
-from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED
+from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, SlamCostmap
 
 WAITING = (GoalStatus.PENDING, GoalStatus.ACTIVE)
 
@@ -40,6 +40,7 @@ class MoveBaseGoals(object):
         logging.getLogger('rosout').addFilter(ActionlibSendRaceFilter())
         self.connected = False
         self.sent = False
+        self.costmap_of = SlamCostmap().of
 
     def available(self):
         if not self.connected:

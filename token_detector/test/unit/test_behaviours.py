@@ -9,8 +9,8 @@ from current_pos.planar import compose, inverse
 from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
 from map_files.map_io import OccupancyMap
 from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,
-                                       MoveTowardsToken, RevisitSighting, StepOntoToken, TokenPass,
-                                       mapping_behaviours, open_point_near, search_behaviours)
+                                       MoveTowardsToken, RevisitSighting, SlamCostmap, StepOntoToken,
+                                       TokenPass, mapping_behaviours, open_point_near, search_behaviours)
 from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
@@ -299,6 +299,7 @@ class Goals(object):
     def __init__(self, available=True):
         self.is_available = available
         self.sent, self.cancels, self.goal_state = [], 0, GOAL_ACTIVE
+        self.costmap_of = SlamCostmap().of
 
     def available(self):
         return self.is_available
