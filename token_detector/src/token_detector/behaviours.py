@@ -29,6 +29,7 @@ from grid_move_base.geodesic import costmap_free_space, distance_at, geodesic_di
 
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.progress import ProgressWatch
+from token_detector.token_anchor import Anchor
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
 from token_detector.wall_following import (FindWall, WallFollower, WallFollowingParams, clamp,
                                            limit_command)
@@ -166,7 +167,8 @@ class CaptureToken(object):
 
     Applicable once per crossing: there are sightings, the Pixy no longer
     reports the token and the view has moved past the last sighting. A
-    token within the duplicate distance of a registered one is dropped.
+    token within the duplicate distance of a registered one (where the
+    current map puts that one) is dropped.
     """
 
     def __init__(self, token_pass, registry, pixy_forward=PIXY_FORWARD):
@@ -181,7 +183,9 @@ class CaptureToken(object):
 
     def act(self, percepts):
         x, y = self.token_pass.estimate()
-        self.last_token = self.registry.register(x, y, self.token_pass.yaw)
+        # The scan of the capture lets the token follow the SLAM map's later corrections.
+        anchor = None if percepts.scan_pose is None else Anchor(percepts.scan_pose, percepts.obstacles)
+        self.last_token = self.registry.register(x, y, self.token_pass.yaw, anchor=anchor, grid=percepts.map)
         self.token_pass.reset()
         return 0.0, 0.0
 
