@@ -140,8 +140,13 @@ class TokenRegistry(object):
         return token
 
     def relocate_all(self, grid):
-        """Move every token with an anchor to where grid puts it; the file follows."""
+        """Move every token with an anchor to where grid puts it; the file follows.
+
+        Returns the largest move (m).
+        """
+        before = list(self.tokens)
         self._relocate(grid)
+        return max([math.hypot(a.x - b.x, a.y - b.y) for a, b in zip(before, self.tokens)] or [0.0])
 
     def _relocate(self, grid, near=None):
         if self._walls is None or self._walls[0] is not grid:

@@ -100,7 +100,7 @@ def test_relocate_all_puts_every_token_on_the_saved_map(tmp_path):
         x, y, _ = compose(pose, (0.15, 0.0, 0.0))
         registry.register(x, y, pose[2], anchor=Anchor(pose, scan_from(pose)), grid=room_map())
     before = [(t.x, t.y) for t in registry.tokens]
-    registry.relocate_all(room_map((-0.1, 0.12)))
+    assert registry.relocate_all(room_map((-0.1, 0.12))) == pytest.approx(math.hypot(0.1, 0.12), abs=0.015)
     for (x, y), token in zip(before, registry.tokens):
         assert math.hypot(token.x - x + 0.1, token.y - y - 0.12) < 0.015
     with open(path) as stream:
