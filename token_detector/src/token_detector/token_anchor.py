@@ -22,6 +22,7 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 
 from current_pos.planar import compose, inverse
+from map_files.map_io import corner_of_centred_origin
 
 Anchor = namedtuple("Anchor", "pose points")
 Anchor.__doc__ = """Capture scan: map pose (x, y, yaw) the scan was placed with, and its
@@ -51,12 +52,18 @@ def offsets(reach, step, yaw_reach, yaw_step):
 
 
 class WallDistance(object):
-    """Distance (m) from any map point to the nearest occupied cell of an OccupancyMap."""
+    """Distance (m) from any map point to the nearest occupied cell of an OccupancyMap.
+
+    The map is read as gmapping writes it, with its origin at the centre of
+    cell (0, 0): its pose estimates use that convention, and a map read by
+    the corner would pull every relocated token half a cell (1.4 cm at 2 cm
+    cells) off its registration.
+    """
 
     def __init__(self, grid):
         occupied = grid.data >= OCCUPIED
         self.resolution = grid.resolution
-        self.map_to_grid = inverse(grid.origin)
+        self.map_to_grid = inverse(corner_of_centred_origin(grid.origin, grid.resolution))
         if occupied.any():
             self.distance = distance_transform_edt(~occupied) * grid.resolution
         else:

@@ -19,13 +19,14 @@ WALLS = [((0.0, 0.0), (3.0, 0.0)), ((3.0, 0.0), (3.0, 2.4)), ((3.0, 2.4), (0.0, 
 
 
 def room_map(shift=(0.0, 0.0), walls=WALLS):
-    """The room drawn into a grid, every wall moved by shift (as a SLAM correction moves a region)."""
+    """The room drawn into a grid as gmapping draws it, every wall moved by shift (as a SLAM correction
+    moves a region): a point falls in the cell whose centre is nearest, the origin is cell (0, 0)'s centre."""
     data = np.zeros((140, 170), dtype=np.int8)
     origin = (-0.2, -0.2, 0.0)
     for (x0, y0), (x1, y1) in walls:
         for f in np.linspace(0.0, 1.0, 400):
             x, y = x0 + f * (x1 - x0) + shift[0], y0 + f * (y1 - y0) + shift[1]
-            data[int((y - origin[1]) / RESOLUTION), int((x - origin[0]) / RESOLUTION)] = 100
+            data[int(round((y - origin[1]) / RESOLUTION)), int(round((x - origin[0]) / RESOLUTION))] = 100
     return OccupancyMap(data, RESOLUTION, origin)
 
 
@@ -56,7 +57,7 @@ TOKEN = compose(POSE, (0.15, 0.0, 0.0))[:2]
 
 def test_a_scan_on_its_own_map_needs_no_correction():
     dx, dy, dyaw = correction(WallDistance(room_map()), Anchor(POSE, scan_from(POSE)))
-    assert math.hypot(dx, dy) < 0.015 and abs(dyaw) < 0.011
+    assert math.hypot(dx, dy) < 0.006 and abs(dyaw) < 0.011
 
 
 def test_a_map_moved_by_18_cm_moves_the_token_with_it():
