@@ -6,16 +6,13 @@
   <arg name="debug" default="false" doc="Show the active behaviour in the console"/>
   <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 1 view"/>
-  <arg name="stack" default="real" doc="real: gmapping (and move_base with search_driver:=move_base); stand_ins: the workspace's stand-ins of them"/>
   <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_move_base's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
 
   <include file="$(find token_detector)/launch/custom_slam.launch">
-    <arg name="stack" value="$(arg stack)"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
   </include>
   <!-- search_driver move_base: the search drives to the camera's sightings with phase 2's move_base. -->
   <include if="$(eval search_driver == 'move_base')" file="$(find token_inspector)/launch/move_base.launch">
-    <arg name="stack" value="$(arg stack)"/>
     <arg name="shutdown_costmaps" value="true"/>
   </include>
   <include file="$(find token_detector)/launch/token_detector.launch">

@@ -8,13 +8,11 @@
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 2 view"/>
   <arg name="move_forward_only" default="false" doc="Only move forward (move_base)"/>
   <arg name="debug" default="false" doc="Show the inspector's debug messages"/>
-  <arg name="stack" default="real" doc="real: map_server, amcl and move_base; stand_ins: the workspace's stand-ins of them"/>
 
   <include file="$(find token_inspector)/launch/custom_navigation.launch">
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
     <arg name="move_forward_only" value="$(arg move_forward_only)"/>
-    <arg name="stack" value="$(arg stack)"/>
   </include>
   <include file="$(find current_pos)/launch/launch_transformer.launch">
     <arg name="debug" value="false"/>

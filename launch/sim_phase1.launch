@@ -1,5 +1,5 @@
 <launch>
-  <!-- Phase 1 in the simulator: robot, SLAM (gmapping, or the stand-in), pose transformer, token_detector (and move_base with search_driver:=move_base). -->
+  <!-- Phase 1 in the simulator: robot, SLAM (gmapping), pose transformer, token_detector (and move_base with search_driver:=move_base). -->
   <arg name="world" default="lab" doc="Simulator world (see labyrinth_sim simulation.launch)"/>
   <arg name="num_tokens" doc="Tokens to find (the world's token count)"/>
   <arg name="output_dir" doc="Where the map and token_positions.json are written"/>
@@ -8,7 +8,6 @@
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
-  <arg name="stack" default="real" doc="real: the upstream gmapping, map_server, amcl and move_base, as on the robot; stand_ins: the workspace's stand-ins of them"/>
   <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_move_base's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
@@ -17,13 +16,11 @@
     <arg name="seed" value="$(arg seed)"/>
   </include>
   <include file="$(find token_detector)/launch/custom_slam.launch">
-    <arg name="stack" value="$(arg stack)"/>
     <arg name="robot_description" value="false"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
   </include>
   <!-- search_driver move_base: the search drives to the camera's sightings with phase 2's move_base. -->
   <include if="$(eval search_driver == 'move_base')" file="$(find token_inspector)/launch/move_base.launch">
-    <arg name="stack" value="$(arg stack)"/>
     <arg name="shutdown_costmaps" value="true"/>
   </include>
   <include file="$(find token_detector)/launch/token_detector.launch">

@@ -1,6 +1,6 @@
 <launch>
   <!-- Phase 2 in the simulator: the robot kidnapped to a start pose in a labyrinth whose map and
-       tokens phase 1 saved; navigation (real or stand-ins), pose transformer, pathfinder, scheduler, inspector. -->
+       tokens phase 1 saved; navigation (map_server, amcl, move_base), pose transformer, pathfinder, scheduler, inspector. -->
   <arg name="world" default="lab" doc="Simulator world (see labyrinth_sim simulation.launch); a map_server map makes map = sim_world"/>
   <arg name="map_file" doc="map_server YAML of the known labyrinth (phase 1's saved-map.yaml)"/>
   <arg name="token_file" doc="A COPY of phase 1's token_positions.json: the scheduler writes the found flags into it"/>
@@ -14,7 +14,6 @@
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 2 view"/>
   <arg name="debug" default="false" doc="Show the inspector's debug messages"/>
   <arg name="shutdown_when_finished" default="true" doc="End the launch once the inspector printed Finished"/>
-  <arg name="stack" default="real" doc="real: the upstream gmapping, map_server, amcl and move_base, as on the robot; stand_ins: the workspace's stand-ins of them"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>
@@ -29,7 +28,6 @@
   <include file="$(find token_inspector)/launch/custom_navigation.launch">
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="open_rviz" value="$(arg open_rviz)"/>
-    <arg name="stack" value="$(arg stack)"/>
     <arg name="robot_description" value="false"/>
   </include>
   <include file="$(find current_pos)/launch/launch_transformer.launch">

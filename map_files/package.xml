@@ -2,7 +2,7 @@
 <package format="3">
   <name>map_files</name>
   <version>0.1.0</version>
-  <description>Stand-in for map_server on plain Debian: reads and writes occupancy maps in the map_server format (YAML + PGM), serves them as /map and saves /map with map_saver.</description>
+  <description>Occupancy maps in the map_server format (YAML + PGM) as a plain-Python library: reading, writing (atomically), and converting to and from nav_msgs/OccupancyGrid. token_detector saves its map with it; the real map_server serves it in phase 2.</description>
   <maintainer email="tokens@example.org">Token mission team</maintainer>
   <license>MIT</license>
 
@@ -12,7 +12,6 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>rospy</exec_depend>
-  <test_depend>rosbash</test_depend>
-  <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>rospy</test_depend>
 </package>

@@ -14,10 +14,10 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>scan_matching_slam</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>token_detector</exec_depend>
   <exec_depend>token_inspector</exec_depend>

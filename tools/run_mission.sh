@@ -3,7 +3,7 @@
 # phase 1 (map the labyrinth, find every token), then phase 2 on phase 1's map and
 # tokens from a random start pose (localize, visit every token, Finished), then
 # the mission report (map with true and found tokens and both phases' paths).
-#   bash tools/run_mission.sh [--world lab] [--seed 0] [--speed 6] [--stack stand_ins|real] [--rviz] [--debug] [--out DIR]
+#   bash tools/run_mission.sh [--world lab] [--seed 0] [--speed 6] [--rviz] [--debug] [--out DIR]
 # (token_mission/scripts/run_mission --help lists every option.)
 set -euo pipefail
 

@@ -76,12 +76,10 @@ def test_the_remote_pc_starts_the_real_navigation():
     assert {('map_server', 'map_server'), ('amcl', 'amcl'), ('move_base', 'move_base')} <= phase2
 
 
-def test_phase_1_in_the_simulator_drives_with_the_phase_2_move_base_on_either_stack():
+def test_phase_1_in_the_simulator_can_drive_with_the_phase_2_move_base():
     args = ['num_tokens:=3', 'output_dir:=/tmp/unused', 'search_driver:=move_base']
-    real = nodes_of('launch/sim_phase1.launch', args)
-    stand_ins = nodes_of('launch/sim_phase1.launch', args + ['stack:=stand_ins'])
-    assert ('move_base', 'move_base') in {(n.package, n.type) for n in real}
-    assert ('grid_move_base', 'move_base') in {(n.package, n.type) for n in stand_ins}
+    nodes = {(n.package, n.type) for n in nodes_of('launch/sim_phase1.launch', args)}
+    assert {('gmapping', 'slam_gmapping'), ('move_base', 'move_base')} <= nodes
     phase1 = params_of('launch/sim_phase1.launch', args)
     assert phase1['/token_detector/search_driver'] == 'move_base'
     assert phase1['/move_base/DWAPlannerROS/forward_point_distance'] == 0.1   # phase 2's parameters

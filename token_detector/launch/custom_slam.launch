@@ -1,8 +1,6 @@
 <launch>
   <!-- SLAM for phase 1, the odom -> map pose transformer, and rviz with the camera's detections.
-       stack real: gmapping as turtlebot3_slam starts it, with param/gmapping.yaml over
-       TurtleBot3's parameters; stand_ins: the workspace's scan_matching_slam. -->
-  <arg name="stack" default="real" doc="real: gmapping (turtlebot3_gmapping.launch, token_detector/param/gmapping.yaml over its parameters); stand_ins: the workspace's SLAM stand-in (scan_matching_slam)"/>
+       gmapping as turtlebot3_slam starts it, with param/gmapping.yaml over TurtleBot3's parameters. -->
   <arg name="robot_description" default="true" doc="Publish the Burger's frames from its URDF (turtlebot3_remote.launch), as on the robot; the simulator publishes its own"/>
   <arg name="model" default="$(optenv TURTLEBOT3_MODEL burger)" doc="TurtleBot3 model for turtlebot3's launch files"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 1 view"/>
@@ -12,14 +10,10 @@
     <arg name="model" value="$(arg model)"/>
   </include>
 
-  <!-- Inside these groups roslaunch resolves only the chosen stack's $(find ...). -->
-  <group if="$(eval stack == 'real')">
-    <include file="$(find turtlebot3_slam)/launch/turtlebot3_gmapping.launch">
-      <arg name="model" value="$(arg model)"/>
-    </include>
-    <rosparam ns="turtlebot3_slam_gmapping" command="load" file="$(find token_detector)/param/gmapping.yaml"/>
-  </group>
-  <include if="$(eval stack == 'stand_ins')" file="$(find scan_matching_slam)/launch/slam.launch"/>
+  <include file="$(find turtlebot3_slam)/launch/turtlebot3_gmapping.launch">
+    <arg name="model" value="$(arg model)"/>
+  </include>
+  <rosparam ns="turtlebot3_slam_gmapping" command="load" file="$(find token_detector)/param/gmapping.yaml"/>
 
   <include file="$(find current_pos)/launch/launch_transformer.launch">
     <arg name="debug" value="$(arg debug)"/>

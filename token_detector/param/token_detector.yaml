@@ -5,8 +5,8 @@
 # rad/s. The values are the code's defaults; the seed's thresholds are marked (seed).
 
 control_rate: 10.0          # Hz of the behaviour arbitration
-# s to stand still after the first map: the SLAM takes the walls' direction
-# from the scans at the start pose (scan_matching_slam wall_heading).
+# s to stand still after the first map: the SLAM's first scans, from the start
+# pose whose heading it knows exactly, set the map's direction.
 settle_time: 2.0
 
 wall_following:

@@ -16,7 +16,7 @@ phase 1's maps differs from the truth by the map's own error, see sim_runs.MapDi
 and time, tour time, driven / optimal tour length (the optimum over
 geodesics from the true pose where the tour began), token visits, Finished,
 bumps; and the median ratio. --record keeps each run's amcl_pose, scans and truth
-(WORLD_RUN_STACK_STRATEGY.json) for bench_gate.py to replay the localization gate on.
+(WORLD_RUN_STRATEGY.json) for bench_gate.py to replay the localization gate on.
 """
 import argparse
 import json
@@ -41,7 +41,6 @@ LAB_MAPS = [os.path.join(ROOT, "maps", "lab", name, "saved-map.yaml")
             for name in ("5token_full", "7token_round")]
 WORLDS = os.path.join(ROOT, "labyrinth_sim", "worlds")
 STRATEGIES = ("shortest_tour", "nearest")
-STACKS = ("real", "stand_ins")
 RESOLUTION = 0.05
 LOCALIZED_WITHIN = 0.05   # m, acceptance: true error of the localized estimate
 IDENTITY = (0.0, 0.0, 0.0)
@@ -77,7 +76,7 @@ def world_files(name, workdir, phase1_out=None):
     return name, stem + ".yaml", tokens, world, IDENTITY
 
 
-def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, speed, port, workdir, time_limit,
+def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, port, workdir, time_limit,
              log=None, record=None):
     """One run's figures; log: a file for the launch's output (None: discarded); record: a file
     for the run's amcl_pose, scan and truth messages (None: not kept)."""
@@ -90,12 +89,12 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack, 
         ["roslaunch", "-p", str(port), os.path.join(ROOT, "launch", "sim_phase2.launch"),
          "world:=" + world_arg, "map_file:=" + map_yaml, "token_file:=" + copy,
          "start_x:=%r" % start[0], "start_y:=%r" % start[1], "start_yaw:=%r" % start[2],
-         "strategy:=" + strategy, "stack:=" + stack, "speed:=%s" % speed],
+         "strategy:=" + strategy, "speed:=%s" % speed],
         env=env, stdout=output, stderr=subprocess.STDOUT)
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
                         "--map", map_yaml, "--tokens", tokens, "--world", world_arg,
-                        "--stack", stack, "--time-limit", str(time_limit)] + (["--record", record] if record else []) + [
+                        "--time-limit", str(time_limit)] + (["--record", record] if record else []) + [
                         "--map-in-world"] + ["%r" % value for value in map_in_world], env=env, check=False)
     finally:
         launch.terminate()
@@ -157,7 +156,7 @@ def monitor(args):
     if record.localized is not None:
         error, _ = record.localization_error()
         map_error, _ = record.localization_error(
-            sim_runs.MapDisplacement(world, sim_runs.map_as_localized(load_map(args.map), args.stack),
+            sim_runs.MapDisplacement(world, sim_runs.map_as_localized(load_map(args.map)),
                                      tuple(args.map_in_world)))
         figures.update(localization_time=record.localized[0] - record.started,
                        localization_error=error, map_error=map_error)
@@ -197,9 +196,6 @@ def main():
     parser.add_argument("--runs", type=int, default=10, help="random starts per world")
     parser.add_argument("--worlds", nargs="+", default=["small", "lab", "loop", "island"] + LAB_MAPS,
                         help="shipped worlds, random:N, or map_server yaml files (their own world)")
-    parser.add_argument("--stacks", nargs="+", default=["real"], choices=STACKS,
-                        help="navigation stacks to run on: the real map_server, amcl and move_base, "
-                        "or the workspace's stand-ins")
     parser.add_argument("--strategies", nargs="+", default=list(STRATEGIES), choices=STRATEGIES,
                         help="scheduler strategies")
     parser.add_argument("--speed", default="4", help="simulation speed (times real time)")
@@ -207,7 +203,6 @@ def main():
     parser.add_argument("--port", type=int, default=11680, help="port of the runs' ROS master")
     parser.add_argument("--time-limit", type=float, default=900.0, help="sim s per run")
     parser.add_argument("--monitor", help=argparse.SUPPRESS)
-    parser.add_argument("--stack", help=argparse.SUPPRESS)
     parser.add_argument("--map", help=argparse.SUPPRESS)
     parser.add_argument("--tokens", help=argparse.SUPPRESS)
     parser.add_argument("--world", help=argparse.SUPPRESS)
@@ -215,9 +210,9 @@ def main():
     parser.add_argument("--phase1", help="phase 1 outputs per world (bench_mission.py --out, OUT/WORLD/): "
                         "run phase 2 on the maps and tokens phase 1 saved there")
     parser.add_argument("--logs", help="keep each run's launch output in this folder "
-                        "(WORLD_RUN_STACK_STRATEGY.log)")
+                        "(WORLD_RUN_STRATEGY.log)")
     parser.add_argument("--record", help="keep each run's amcl_pose, scan and truth messages in this folder "
-                        "(WORLD_RUN_STACK_STRATEGY.json, for bench_gate.py)")
+                        "(WORLD_RUN_STRATEGY.json, for bench_gate.py)")
     args = parser.parse_args()
     if args.monitor:
         return monitor(args)
@@ -231,23 +226,20 @@ def main():
             world_arg, map_yaml, tokens, world, map_in_world = world_files(
                 name, workdir, None if name.endswith(".yaml") else args.phase1)
             reachable = sim_runs.reaches_all(sim_runs.map_distances(map_yaml, tokens), map_in_world)
-            rows = [(stack, strategy) for stack in args.stacks for strategy in args.strategies]
-            results = {row: [] for row in rows}
+            results = {strategy: [] for strategy in args.strategies}
             for run in range(args.runs):
                 start = sim_runs.random_start(world, reachable, rng)
-                for stack, strategy in rows:
-                    stem = "%s_%d_%s_%s" % (world.name, run, stack, strategy)
+                for strategy in args.strategies:
+                    stem = "%s_%d_%s" % (world.name, run, strategy)
                     log = args.logs and os.path.join(args.logs, stem + ".log")
                     record = args.record and os.path.join(args.record, stem + ".json")
-                    result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, stack,
+                    result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy,
                                       args.speed, args.port, workdir, args.time_limit, log, record)
                     result["start"] = start   # in the world frame, to repeat the run
-                    results[stack, strategy].append(result)
-                    print("%s run %d %s %s: %s" % (world.name, run, stack, strategy, json.dumps(result)),
-                          flush=True)
-            for stack, strategy in rows:
-                print("%-14s %-9s %-13s %s" % (world.name, stack, strategy, summary(results[stack, strategy])),
-                      flush=True)
+                    results[strategy].append(result)
+                    print("%s run %d %s: %s" % (world.name, run, strategy, json.dumps(result)), flush=True)
+            for strategy in args.strategies:
+                print("%-14s %-13s %s" % (world.name, strategy, summary(results[strategy])), flush=True)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     return 0

@@ -5,7 +5,6 @@
   <arg name="run" default="phase1" doc="Name of this run in the recording: phase1 or phase2"/>
   <arg name="world" default="" doc="The simulator world's name, noted in the recording for the report"/>
   <arg name="world_is_map" default="false" doc="true when the world is phase 1's saved map (then sim_world is the map frame)"/>
-  <arg name="stack" default="real" doc="The navigation the run uses (real or stand_ins): the report reads the saved map as its localizer does"/>
   <arg name="phase_topics" default="[/token_detector/phase]" doc="std_msgs/String phase topics to time, a YAML list (phase 2: [/inspector/phase])"/>
   <arg name="tour_topic" default="" doc="MarkerArray of the visited tokens in order (phase 2: /inspector/tokens); empty: none"/>
 
@@ -14,7 +13,6 @@
     <param name="run" value="$(arg run)"/>
     <param name="world" value="$(arg world)"/>
     <param name="world_is_map" value="$(arg world_is_map)"/>
-    <param name="stack" value="$(arg stack)"/>
     <rosparam param="phase_topics" subst_value="true">$(arg phase_topics)</rosparam>
     <param name="tour_topic" value="$(arg tour_topic)"/>
   </node>

@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """Runs phase 1 in the simulator with the recorder and checks issue 5's acceptance for one world.
 
-~world, ~num_tokens, ~speed, ~timeout (sim s), ~output_dir, ~stack (real or
-stand_ins, token_mission.sim_run.STACKS). The run goes on a
+~world, ~num_tokens, ~speed, ~timeout (sim s), ~output_dir. The run goes on a
 private ROS master (token_mission.sim_run); this node only judges it, from the
 recording and the token file, with the report's own figures (the report is
 left in ~output_dir for a person to look at).
@@ -15,7 +14,7 @@ import rospy
 import rostest
 
 from token_mission.report import make_report
-from token_mission.sim_run import DEFAULT_STACK, run_phase1
+from token_mission.sim_run import run_phase1
 
 ERROR_MEDIAN = 0.03  # m, issue 5's acceptance
 ERROR_MAX = 0.08
@@ -26,7 +25,7 @@ class Phase1Acceptance(unittest.TestCase):
         world = rospy.get_param('~world')
         output_dir = rospy.get_param('~output_dir')
         result = run_phase1(world, rospy.get_param('~num_tokens'), output_dir, rospy.get_param('~speed', 8.0),
-                            rospy.get_param('~timeout', 600.0), stack=rospy.get_param('~stack', DEFAULT_STACK))
+                            rospy.get_param('~timeout', 600.0))
         self.assertTrue(result.stopped_by_itself, 'phase 1 did not stop by itself; log %s' % result.log_path)
         self.assertEqual(result.returncode, 0, 'roslaunch failed; log %s' % result.log_path)
         worlds_dir = os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds')

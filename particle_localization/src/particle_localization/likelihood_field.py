@@ -25,6 +25,14 @@ import math
 import numpy as np
 from scipy import ndimage
 
+# map_server's occupied_thresh (0.65), in OccupancyGrid percent.
+OCCUPIED_PERCENT = 65
+
+
+def occupied_cells(data):
+    """Bool grid of the cells a map_server map calls occupied, from OccupancyGrid values."""
+    return np.asarray(data) >= OCCUPIED_PERCENT
+
 
 class LikelihoodField(object):
     """Log beam likelihoods over an occupancy grid, for many poses at once.

@@ -19,8 +19,7 @@ so that a wall 30 cm off counts as a miss.
 import numpy as np
 
 from map_files.map_io import corner_of_centred_origin
-from particle_localization.likelihood_field import LikelihoodField, usable_beams
-from particle_localization.particle_filter import classify_cells
+from particle_localization.likelihood_field import LikelihoodField, occupied_cells, usable_beams
 
 
 class ScanAgreement(object):
@@ -42,8 +41,7 @@ class ScanAgreement(object):
     def from_map(cls, grid, tolerance=0.05):
         """From a map_io.OccupancyMap (map_msgs.occupancy_map_from_msg of a map message), read
         as amcl reads it: the scan is scored where amcl's estimate puts it."""
-        occupied, _ = classify_cells(grid.data)
-        return cls(occupied, grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution),
+        return cls(occupied_cells(grid.data), grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution),
                    tolerance)
 
     def fraction(self, sensor_pose, ranges, angles, range_min, range_max):

@@ -27,8 +27,7 @@ from map_files.map_io import OccupancyMap, corner_of_centred_origin, load_map
 from labyrinth_sim.lidar import RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.world import Token
-from particle_localization.likelihood_field import LikelihoodField
-from particle_localization.particle_filter import DEFAULTS as AMCL, classify_cells
+from particle_localization.likelihood_field import LikelihoodField, occupied_cells
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_inspector import tour
 from token_inspector.geodesic import GeodesicMap, TokenDistances
@@ -46,6 +45,13 @@ TRUTH_PERIOD = 1.0 / 30.0
 START_CLEARANCE = 0.05   # m between the robot's footprint and any wall at the start
 FOOTPRINT_RADIUS = 0.105
 FOOTPRINT_OFFSET = -0.032   # footprint centre ahead of base_footprint
+
+# MapDisplacement scores scans with phase 2's amcl sensor model (param/amcl.yaml;
+# laser_likelihood_max_dist is TurtleBot3's), the mean beam log likelihood weighed as this
+# many independent beams (amcl multiplies all 60 of its beams, which makes the posterior
+# over offsets needlessly sharp for a mean).
+AMCL_Z_HIT, AMCL_Z_RAND, AMCL_SIGMA_HIT, AMCL_MAX_DIST = 0.95, 0.05, 0.1, 2.0
+INDEPENDENT_BEAMS = 30.0
 
 # MapDisplacement's search about the rigid pose: a SLAM map turned by a degree is 12 cm off 7 m
 # from where it began (gmapping, lab world), so a coarse search that far finds the place, and
@@ -95,16 +101,14 @@ def random_start(world, reachable, rng, tries=10000):
     raise ValueError("no free, reachable start pose found in %d tries" % tries)
 
 
-def map_as_localized(grid, stack):
-    """The map (map_io.OccupancyMap) as phase 2's localizer on stack reads it.
+def map_as_localized(grid):
+    """The map (map_io.OccupancyMap) as amcl reads it.
 
     amcl takes the file's origin for the centre of cell (0, 0), as gmapping
-    writes it; the stand-in amcl, like costmap_2d, for its lower-left corner
-    (map_io). Read the other way, a map is half a cell off (1.4 cm at
-    gmapping's 2 cm cells, 3.5 cm at 5 cm), and so is every score against it.
+    writes it; costmap_2d and rviz for its lower-left corner (map_io). Read
+    the other way, a map is half a cell off (1.4 cm at gmapping's 2 cm cells,
+    3.5 cm at 5 cm), and so is every score against it.
     """
-    if stack != "real":
-        return grid
     return OccupancyMap(grid.data, grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution))
 
 
@@ -116,19 +120,17 @@ class MapDisplacement(object):
     map's cells. A localizer can only be as right as the map, so its true
     error there includes this displacement. ``at(pose)`` scores a noiseless
     scan of the world from the true pose (map frame) on the localizer's own
-    likelihood field of the map (amcl's sigma_hit and independent beams from
-    particle_localization) over sensor poses within DISPLACEMENT_REACH of
-    the rigid one, then finer about the best of them, and returns the
+    likelihood field of the map (amcl's sensor model, AMCL_*) over sensor
+    poses within DISPLACEMENT_REACH of the rigid one, then finer about the
+    best of them, and returns the
     posterior mean offset (dx, dy, dyaw) in the map frame: within 1.5 cm on a
     map rasterised from the world. grid: the map as the localizer reads it
     (map_as_localized).
     """
 
     def __init__(self, world, grid, map_in_world):
-        occupied, _ = classify_cells(grid.data)
-        self.field = LikelihoodField(occupied, grid.resolution, grid.origin, AMCL["laser_z_hit"],
-                                     AMCL["laser_z_rand"], AMCL["laser_sigma_hit"],
-                                     AMCL["laser_likelihood_max_dist"], RANGE_MAX)
+        self.field = LikelihoodField(occupied_cells(grid.data), grid.resolution, grid.origin, AMCL_Z_HIT,
+                                     AMCL_Z_RAND, AMCL_SIGMA_HIT, AMCL_MAX_DIST, RANGE_MAX)
         self.lidar = Lidar(world, noise=False)
         self.map_in_world = map_in_world
         self.world_to_map = inverse(map_in_world)
@@ -145,7 +147,7 @@ class MapDisplacement(object):
 
         def log_scan(offsets):
             log_beams = self.field.log_likelihoods(offsets + rigid, ranges, angles)
-            return log_beams.mean(axis=1) * AMCL["laser_independent_beams"]
+            return log_beams.mean(axis=1) * INDEPENDENT_BEAMS
 
         best = self.coarse[np.argmax(log_scan(self.coarse))]
         offsets = self.fine + (best[0], best[1], 0.0)

@@ -4,6 +4,7 @@ import os
 
 import numpy as np
 import pytest
+import yaml
 
 from current_pos.planar import compose, inverse
 from labyrinth_sim.world import Token
@@ -107,16 +108,23 @@ def test_map_displacement_is_nil_on_a_true_map_and_finds_a_map_built_off_its_fra
     assert np.hypot(dx, dy) > 0.02
 
 
+def test_the_displacement_scores_with_phase_2s_amcl_sensor_model():
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "param", "amcl.yaml")) as f:
+        amcl = yaml.safe_load(f)
+    assert (amcl["laser_z_hit"], amcl["laser_z_rand"], amcl["laser_sigma_hit"]) == (
+        sim_runs.AMCL_Z_HIT, sim_runs.AMCL_Z_RAND, sim_runs.AMCL_SIGMA_HIT)
+
+
 def test_a_map_written_as_gmapping_writes_it_is_nil_displaced_only_as_amcl_reads_it():
     world = load_world(SMALL)
     frame = world.start
     truth = compose(inverse(frame), world.start)
     grid = world_occupancy_map(world, 0.05, frame)
     grid.origin = centred_origin(grid.origin, grid.resolution)   # the file gmapping would write
-    as_amcl = MapDisplacement(world, sim_runs.map_as_localized(grid, "real"), frame)
+    as_amcl = MapDisplacement(world, sim_runs.map_as_localized(grid), frame)
     assert np.hypot(*as_amcl.at(truth)[:2]) < 0.01
     # Read with the origin at the cell's corner, the walls lie half a cell (3.5 cm) off.
-    as_corner = MapDisplacement(world, sim_runs.map_as_localized(grid, "stand_ins"), frame)
+    as_corner = MapDisplacement(world, grid, frame)
     assert np.hypot(*as_corner.at(truth)[:2]) == pytest.approx(0.5 * math.hypot(0.05, 0.05), abs=0.01)
 
 

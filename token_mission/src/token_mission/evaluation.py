@@ -7,6 +7,8 @@ Frames: phase 1's map frame is the robot's start pose in the world, so a true
 world position p lies at inverse(start) * p in the map. The found tokens are
 already in the map frame; ``to_map_frame`` moves the truth there.
 
+``lost_walls`` finds the true walls a saved map lets a planner through.
+
 Token matching: every found token belongs to its nearest true token. A found
 token with no true token within ``false_distance`` is a false token. Of the
 found tokens that belong to one true token, the nearest is its match (its
@@ -18,8 +20,10 @@ import math
 from collections import namedtuple
 
 import numpy as np
+from scipy import ndimage
 
 from current_pos.planar import compose, inverse
+from map_files.map_io import OCCUPIED, UNKNOWN
 from token_detector.token_registry import DUPLICATE_DISTANCE
 
 # A found token farther than this from every true token marks nothing real:
@@ -196,3 +200,41 @@ def run_metrics(run, start=None, found=None, world=None):
     if run.tour:
         metrics["tour"] = [visit["name"] for visit in run.tour]
     return metrics
+
+
+def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.01, min_length=0.1):
+    """Stretches of true wall the map has lost: [(length m, (x, y) in the map frame)], longest first.
+
+    A point inside a wall (sampled every step metres) is lost when no
+    occupied or unknown cell, what a planner takes for an obstacle, lies
+    within one cell of the cell holding it: a planner would drive through.
+    Touching lost points form a stretch, as long as its longer extent;
+    stretches shorter than min_length are left out (the planner's
+    inflation closes them). grid_data: the map's cells (map_io values);
+    origin: the lower-left corner (x, y) of cell (0, 0); map_in_world: the
+    map frame's pose in the world (default: the start).
+    """
+    data = np.asarray(grid_data)
+    blocking = ndimage.binary_dilation((data == OCCUPIED) | (data == UNKNOWN), np.ones((3, 3), bool))
+    xmin, ymin, xmax, ymax = world.bounds
+    wx, wy = np.meshgrid(np.arange(xmin, xmax, step), np.arange(ymin, ymax, step))
+    solid = world.is_solid(wx.ravel(), wy.ravel()).reshape(wx.shape)
+    x0, y0, yaw = world.start if map_in_world is None else map_in_world
+    c, s = math.cos(yaw), math.sin(yaw)
+    xs = c * (wx - x0) + s * (wy - y0)
+    ys = -s * (wx - x0) + c * (wy - y0)
+    cols = np.floor((xs - origin[0]) / resolution).astype(int)
+    rows = np.floor((ys - origin[1]) / resolution).astype(int)
+    inside = (rows >= 0) & (rows < data.shape[0]) & (cols >= 0) & (cols < data.shape[1])
+    lost = np.zeros(solid.shape, bool)   # beyond the map: never seen, and no way there either
+    seen = solid & inside
+    lost[seen] = ~blocking[rows[seen], cols[seen]]
+    labels, count = ndimage.label(lost, np.ones((3, 3), bool))
+    stretches = []
+    for i, box in enumerate(ndimage.find_objects(labels)):
+        length = step * max(box[0].stop - box[0].start, box[1].stop - box[1].start)
+        if length >= min_length:
+            r, k = ndimage.center_of_mass(labels[box] == i + 1)
+            r, k = int(round(r)) + box[0].start, int(round(k)) + box[1].start
+            stretches.append((length, (float(xs[r, k]), float(ys[r, k]))))
+    return sorted(stretches, reverse=True)

@@ -7,7 +7,6 @@ sim clock, starting at 0 with the simulator::
     {"format": 1, "runs": {"phase1": {
         "world": "small",                   # the simulator world, or null
         "world_is_map": false,              # true: the world is a saved map, so sim_world = map
-        "stack": "real",                    # the navigation: real or stand_ins (absent: real)
         "start": [x, y, yaw],               # first true pose (sim_world), or null
         "end_time": 182.4,                  # sim time of the last update (s)
         "trajectory": [[t, x, y, yaw], ...],  # true poses (sim_world), ~5 Hz
@@ -35,11 +34,10 @@ class RecordingError(Exception):
 class Run(object):
     """One run of the recording (see the module doc for the fields)."""
 
-    def __init__(self, world=None, world_is_map=False, stack="real", start=None, end_time=0.0, trajectory=(), true_tokens=(), bumps=(),
+    def __init__(self, world=None, world_is_map=False, start=None, end_time=0.0, trajectory=(), true_tokens=(), bumps=(),
                  phases=None, found_tokens=(), tour=()):
         self.world = world
         self.world_is_map = world_is_map
-        self.stack = stack
         self.start = None if start is None else tuple(start)
         self.end_time = end_time
         self.trajectory = list(trajectory)
@@ -55,7 +53,7 @@ class Run(object):
         return sorted(events, key=lambda event: event[0])
 
     def to_json(self):
-        return {"world": self.world, "world_is_map": self.world_is_map, "stack": self.stack, "start": None if self.start is None else list(self.start),
+        return {"world": self.world, "world_is_map": self.world_is_map, "start": None if self.start is None else list(self.start),
                 "end_time": self.end_time, "trajectory": self.trajectory, "true_tokens": self.true_tokens,
                 "bumps": self.bumps, "phases": self.phases, "found_tokens": self.found_tokens,
                 "tour": self.tour}
@@ -93,9 +91,6 @@ def _run_from_json(item, where):
     world_is_map = item.get("world_is_map", False)
     if not isinstance(world_is_map, bool):
         raise ValueError("%s.world_is_map must be true or false" % where)
-    stack = item.get("stack", "real")
-    if not isinstance(stack, str):
-        raise ValueError("%s.stack must be a name" % where)
     start = item.get("start")
     phases = item.get("phases", {})
     if not isinstance(phases, dict):
@@ -110,7 +105,6 @@ def _run_from_json(item, where):
     return Run(
         world=world,
         world_is_map=world_is_map,
-        stack=stack,
         start=None if start is None else _numbers(start, 3, where + ".start"),
         end_time=_numbers([item.get("end_time", 0.0)], 1, where + ".end_time")[0],
         trajectory=[_numbers(p, 4, "%s.trajectory[%d]" % (where, i))

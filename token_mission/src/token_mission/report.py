@@ -19,10 +19,9 @@ from labyrinth_sim.world import WorldError
 from labyrinth_sim.world_loaders import resolve_world
 from map_files.atomic_file import write_atomically
 from map_files.map_io import MapError, load_map
-from scan_matching_slam.evaluation import lost_walls
 from token_detector.token_registry import TokenFileError, read_tokens
 from token_inspector import sim_runs
-from token_mission.evaluation import (Point, path_length, run_metrics, score_tokens, split_at_jumps,
+from token_mission.evaluation import (Point, lost_walls, path_length, run_metrics, score_tokens, split_at_jumps,
                                       stopped_by_itself)
 from token_mission.recording import RecordingError, read_recording
 from token_mission.report_drawing import Layers, draw_report
@@ -175,7 +174,7 @@ def make_report(folder, worlds_dir, world_name=None):
             # The world-frame median and max stay beside the scores against the map.
             in_world = {'error_world_median': report[phase]['error_median'],
                         'error_world_max': report[phase]['error_max']}
-            localized = sim_runs.map_as_localized(grid, run.stack)
+            localized = sim_runs.map_as_localized(grid)
             report[phase].update(scores_against_map(run, found, worlds[names[phase]], localized, start))
             report[phase].update(in_world)
             # Walls the saved map lost: phase 2's planners would drive into them.

@@ -33,10 +33,6 @@ RECORDING = 'recording.json'
 POLL = 2.0           # wall s between looks at the recording
 STARTUP = 120.0      # wall s the nodes may take before the sim clock runs
 STOP_GRACE = 30.0    # wall s for roslaunch to stop its nodes after SIGINT
-# The navigation a phase runs on: the real gmapping, map_server, amcl and move_base, or the
-# workspace's stand-ins of them (sim_phase1.launch and sim_phase2.launch's stack argument).
-STACKS = ('real', 'stand_ins')
-DEFAULT_STACK = 'real'
 
 
 def free_port():
@@ -143,10 +139,10 @@ class MissionError(Exception):
 
 
 def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
-               debug=False, stack=DEFAULT_STACK):
+               debug=False):
     """Phase 1 on world into output_dir (map, tokens, recording.json, phase1.log); a RunResult.
 
-    debug: token_detector logs its active behaviour as it changes; stack: one of STACKS.
+    debug: token_detector logs its active behaviour as it changes.
 
     The recording starts afresh: a stale run must not be mistaken for this one.
     """
@@ -157,13 +153,11 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
         os.remove(recording)
     return run_phase('phase1', 'sim_phase1.launch',
                      {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
-                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower(),
-                      'stack': stack},
+                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower()},
                      output_dir, speed, timeout, progress)
 
 
-def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
-               stack=DEFAULT_STACK):
+def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None):
     """Phase 2 on phase 1's map and tokens in output_dir, kidnapped to start (x, y, yaw in the world).
 
     The scheduler marks found tokens in its token file, so it gets a copy
@@ -182,7 +176,7 @@ def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz
     return run_phase('phase2', 'sim_phase2.launch',
                      {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE), 'token_file': tokens,
                       'start_x': '%.3f' % start[0], 'start_y': '%.3f' % start[1], 'start_yaw': '%.3f' % start[2],
-                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'stack': stack,
+                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(),
                       'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens'},
                      output_dir, speed, timeout, progress)
 
@@ -206,26 +200,25 @@ def kidnapped_start(world, distances, seed):
 
 
 def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(3600.0, 1800.0),
-                echo=print, progress=progress_lines, debug=False, stack=DEFAULT_STACK):
+                echo=print, progress=progress_lines, debug=False):
     """Phase 1, a kidnapped phase 2 and the report in output_dir; the report dict.
 
     timeout: sim seconds for phase 1 and for phase 2; echo: where the
     mission's own lines go; progress: filter of the phases' output lines;
-    debug: phase 1 logs its active behaviour (in phase1.log); stack: one of STACKS.
+    debug: phase 1 logs its active behaviour (in phase1.log).
     """
     world = resolve_world(world_name, worlds_dir())
-    echo('[mission] world %s: %d tokens, %s navigation, output in %s' % (
-        world_name, len(world.tokens), 'real' if stack == 'real' else 'stand-in', output_dir))
+    echo('[mission] world %s: %d tokens, output in %s' % (world_name, len(world.tokens), output_dir))
     echo('[mission] phase 1: mapping round trip, then token search')
     result = run_phase1(world_name, len(world.tokens), output_dir, speed, timeout[0], seed, rviz, progress,
-                        debug, stack)
+                        debug)
     echo('[mission] phase 1 %s after %.0f s wall; log %s' % (
         'done' if result.stopped_by_itself else 'stopped at the timeout', result.wall_time, result.log_path))
     distances = phase1_distances(output_dir)
     start = kidnapped_start(world, distances, seed)
     echo('[mission] phase 2: kidnapped to (%.2f, %.2f, %.2f), localize, then visit %d tokens'
          % (start + (len(distances.positions),)))
-    result = run_phase2(world_name, output_dir, start, speed, timeout[1], seed, rviz, progress, stack)
+    result = run_phase2(world_name, output_dir, start, speed, timeout[1], seed, rviz, progress)
     echo('[mission] phase 2 %s after %.0f s wall; log %s' % (
         'done' if result.stopped_by_itself else 'stopped at the timeout', result.wall_time, result.log_path))
     report = make_report(output_dir, worlds_dir(), world_name)

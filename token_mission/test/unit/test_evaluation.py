@@ -1,12 +1,17 @@
 import math
+import os
 
 import pytest
+import rospkg
 
 from labyrinth_sim.world import World
-from token_mission.evaluation import (Point, closest_to_walls, count_bumps, path_length, phase_durations, run_metrics,
-                                      score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
+from labyrinth_sim.world_loaders import load_world
+from labyrinth_sim.world_map import world_occupancy_map
+from token_mission.evaluation import (Point, closest_to_walls, count_bumps, lost_walls, path_length, phase_durations,
+                                      run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
 from token_mission.recording import Run
 
+IDENTITY = (0.0, 0.0, 0.0)
 TRUE = [Point(0, 1.0, 0.0), Point(1, 2.0, 0.0), Point(2, 2.0, 1.0)]
 
 
@@ -121,3 +126,18 @@ def test_a_long_wall_contact_is_one_bump():
     stamps = [100.0 + 0.01 * i for i in range(300)] + [250.0]
     assert count_bumps(stamps) == 2
     assert count_bumps([]) == 0
+
+
+def test_a_map_of_the_world_loses_no_wall_and_a_cut_one_is_found():
+    world = load_world(os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds', 'small.yaml'))
+    grid = world_occupancy_map(world, 0.05)     # the world frame is the map frame
+    assert lost_walls(world, grid.data, grid.origin, grid.resolution, IDENTITY) == []
+    # A 40 cm band of the map made free: every wall across it is lost there, but for the
+    # cell at each side that still has a wall cell beside it.
+    cut = grid.data.copy()
+    left = int((0.5 - grid.origin[0]) / grid.resolution)
+    cut[:, left:left + 8] = 0
+    lost = lost_walls(world, cut, grid.origin, grid.resolution, IDENTITY)
+    assert lost
+    for length, (x, _) in lost:
+        assert 0.25 <= length <= 0.35 and 0.5 <= x <= 0.9
