@@ -176,13 +176,14 @@ class CaptureToken(object):
         self.registry = registry
         self.pixy_forward = float(pixy_forward)
         self.last_token = None
+        self.crossing = None     # (x, y) of the last crossing, registered or not
 
     def applicable(self, percepts):
         return (percepts.pose is not None and not percepts.on_token
                 and self.token_pass.passed(pixy_view_point(percepts.pose, self.pixy_forward)))
 
     def act(self, percepts):
-        x, y = self.token_pass.estimate()
+        x, y = self.crossing = self.token_pass.estimate()
         # The scan of the capture lets the token follow the SLAM map's later corrections.
         anchor = None if percepts.scan_pose is None else Anchor(percepts.scan_pose, percepts.obstacles)
         self.last_token = self.registry.register(x, y, self.token_pass.yaw, anchor=anchor, grid=percepts.map)

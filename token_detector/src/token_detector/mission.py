@@ -7,7 +7,8 @@ the node only has to publish, print and save:
   round trip; then the ``ROUNDTRIP_COMPLETE`` event (the node prints
   ROUNDTRIP_MESSAGE and saves the map) and the switch to SEARCHING.
 - SEARCHING: the token search behaviours; a ``TOKEN_REGISTERED`` event for
-  every new token (the registry has already written the token file).
+  every new token (the registry has already written the token file), a
+  ``TOKEN_KNOWN`` one for a crossing of a registered token (``crossing()``).
   Beyond the seed, the camera's sightings are remembered in both phases and
   the search drives to them (RevisitSighting, through goals: the in-process
   navigator or move_base); ``revisit_sighting: enabled: false`` in the
@@ -17,13 +18,14 @@ the node only has to publish, print and save:
 
 import yaml
 
-from token_detector.behaviours import Arbiter, RevisitSighting, mapping_behaviours, search_behaviours
+from token_detector.behaviours import Arbiter, CaptureToken, RevisitSighting, mapping_behaviours, search_behaviours
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.wall_following import WallFollowingParams
 
 MAPPING, SEARCHING, DONE = "mapping", "searching", "done"
-ROUNDTRIP_COMPLETE, TOKEN_REGISTERED, FINISHED = "roundtrip_complete", "token_registered", "finished"
+ROUNDTRIP_COMPLETE, TOKEN_REGISTERED, TOKEN_KNOWN, FINISHED = (
+    "roundtrip_complete", "token_registered", "token_known", "finished")
 ROUNDTRIP_MESSAGE = "Initial roundtrip complete! Switched to different behaviors"
 
 # Sections of param/token_detector.yaml the mission reads; each maps to the
@@ -91,6 +93,13 @@ class TokenMission(object):
                 return behaviour.target
         return None
 
+    def crossing(self):
+        """Map (x, y) of the search's last token crossing, or None."""
+        for behaviour in self.search.behaviours:
+            if isinstance(behaviour, CaptureToken):
+                return behaviour.crossing
+        return None
+
     def step(self, percepts):
         events = []
         if self.phase != DONE:
@@ -108,6 +117,8 @@ class TokenMission(object):
         command = self.search.step(percepts)
         if len(self.registry) > before:
             events.append(TOKEN_REGISTERED)
+        elif isinstance(self.search.active, CaptureToken):
+            events.append(TOKEN_KNOWN)
         if len(self.registry) >= self.num_tokens:
             self.search.stop()
             self.phase = DONE

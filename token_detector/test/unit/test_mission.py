@@ -10,7 +10,7 @@ from current_pos.planar import compose, inverse
 from labyrinth_sim.world_map import world_occupancy_map
 from token_detector.in_process_goals import InProcessGoals
 from token_detector.mission import (DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE,
-                                    SEARCHING, TOKEN_REGISTERED, TokenMission, load_params)
+                                    SEARCHING, TOKEN_KNOWN, TOKEN_REGISTERED, TokenMission, load_params)
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.pixy_detector import PixycamDetector
 from token_detector.raspicam_detector import RaspicamDetector
@@ -50,6 +50,20 @@ def test_search_stops_once_all_tokens_are_registered(tmp_path):
     assert step.command == (0.0, 0.0) and mission.phase == DONE
     assert mission.step(along_wall((0.3, 0.0, 0.0))).command == (0.0, 0.0)
     assert len(read_tokens(registry.path)) == 1
+
+
+def test_a_crossing_the_registry_knows_is_reported_and_not_counted():
+    class KnowsEveryToken(TokenRegistry):
+        def register(self, x, y, angle, anchor=None, grid=None):
+            return None     # e.g. a registered token the SLAM map has since moved here
+
+    mission = TokenMission(1, KnowsEveryToken(), skip_roundtrip=True)
+    crossing = along_wall((0.0, 0.0, 0.0))
+    crossing.on_token, crossing.pixy_points = True, [(0.09, 0.0)]
+    mission.step(crossing)
+    step = mission.step(along_wall((0.2, 0.0, 0.0)))
+    assert step.events == [TOKEN_KNOWN] and mission.phase == SEARCHING
+    assert mission.crossing() == pytest.approx((0.09, 0.0))
 
 
 def test_num_tokens_must_be_positive():
