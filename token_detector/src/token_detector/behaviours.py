@@ -31,8 +31,7 @@ from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.progress import ProgressWatch
 from token_detector.token_anchor import Anchor
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
-from token_detector.wall_following import (FindWall, WallFollower, WallFollowingParams, clamp,
-                                           limit_command)
+from token_detector.wall_following import WallFollowingParams, clamp, left_wall_behaviours, limit_command
 
 
 class Arbiter(object):
@@ -468,7 +467,7 @@ class RevisitSighting(object):
 
 def mapping_behaviours(wall_params, monitor):
     """The first round trip: follow the left wall, find one when there is none."""
-    return [WallFollower(wall_params, monitor), FindWall(params=wall_params)]
+    return left_wall_behaviours(wall_params, monitor)
 
 
 def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
@@ -487,6 +486,4 @@ def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
         step,
         CaptureToken(token_pass, registry, pixy_forward=step.pixy_forward),
         MoveTowardsToken(wall_params, **(move_towards or {})),
-        revisit,
-        WallFollower(wall_params),
-        FindWall(params=wall_params)) if behaviour is not None]
+        revisit) if behaviour is not None] + left_wall_behaviours(wall_params)

@@ -218,3 +218,14 @@ class WallFollower(object):
                 linear, angular = behaviour.act(percepts)
                 return min(linear, self.params.free_speed(percepts.free_ahead)), angular
         raise RuntimeError("WallFollower.act called while not applicable")
+
+
+def left_wall_behaviours(params=None, monitor=None):
+    """Follow the left wall, or find one when there is none: the list every left-wall driver uses.
+
+    The phase 1 mapping round trip, the end of phase 1's search and phase 2's
+    localization drive with it, so all of them keep WallFollower's free_speed
+    cap (phase 2's localizer once drove into a wall end without it).
+    """
+    params = params or WallFollowingParams()
+    return [WallFollower(params, monitor), FindWall(params=params)]

@@ -46,7 +46,7 @@ from statistics import median
 
 from current_pos.planar import normalize_angle
 from token_detector.behaviours import Arbiter
-from token_detector.wall_following import FindWall, FollowWall, TurnTowardsWall
+from token_detector.wall_following import left_wall_behaviours
 
 # Index of the x, y and yaw variances in a row-major 6 x 6 covariance.
 COVARIANCE_X, COVARIANCE_Y, COVARIANCE_YAW = 0, 7, 35
@@ -227,8 +227,7 @@ class WallLocalizer(object):
 
     def __init__(self, gate, wall_params):
         self.gate = gate
-        self.arbiter = Arbiter([TurnTowardsWall(wall_params), FollowWall(wall_params),
-                                FindWall(params=wall_params)])
+        self.arbiter = Arbiter(left_wall_behaviours(wall_params))
 
     @property
     def localized(self):

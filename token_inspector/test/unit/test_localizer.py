@@ -203,3 +203,14 @@ def test_unmeasured_scans_do_not_count_and_window_zero_never_loses():
     assert check.update(0.1)
     never = LostCheck(window=0)
     assert not any(never.update(0.0) for _ in range(20))
+
+
+def test_the_wall_localizer_slows_for_a_wall_end_ahead_as_phase_1_does():
+    # Along a free left wall, but with a wall end 1 cm ahead of the footprint outside the front cone.
+    percepts = Percepts(sectors={"front": 1.0, "front_left": 0.23, "left": 0.2},
+                        left_wall=WallPoint(0.2, math.pi / 2), pose=(0.0, 0.0, 0.0), free_ahead=0.01)
+    localizer = WallLocalizer(seed_gate(), WallFollowingParams())
+    linear, _ = localizer.step(percepts)
+    assert linear == pytest.approx(0.0, abs=1e-9)
+    percepts.free_ahead = math.inf
+    assert localizer.step(percepts)[0] > 0.1
