@@ -21,6 +21,7 @@ import math
 import re
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from current_pos.planar import compose, inverse, normalize_angle
 from map_files.map_io import OccupancyMap, corner_of_centred_origin, load_map
@@ -154,6 +155,43 @@ class MapDisplacement(object):
         scores = log_scan(offsets)
         weights = np.exp(scores - scores.max())
         return tuple(np.dot(weights, offsets) / weights.sum())
+
+
+NEAREST_SAMPLES = 4
+
+
+class DisplacementField(object):
+    """A MapDisplacement sampled on a lattice of free poses, for whole walls at once.
+
+    Called with map-frame points (xs, ys arrays), it returns for each the
+    (dx, dy) of the nearest lattice samples, weighed by inverse distance:
+    where the map puts what truly lies there (each sample is a few mm
+    uncertain, so one alone makes the figure jump). spacing: the lattice
+    step (m, in the world); samples keep clearance (m) from every wall, so
+    the scan is one the robot could take.
+    """
+
+    def __init__(self, displacement, world, spacing=0.3, clearance=0.15):
+        self.spacing = float(spacing)
+        x0, y0, x1, y1 = world.bounds
+        wx, wy = np.meshgrid(np.arange(x0 + spacing / 2, x1, spacing), np.arange(y0 + spacing / 2, y1, spacing))
+        wx, wy = wx.ravel(), wy.ravel()
+        free = ~world.is_solid(wx, wy) & (world.distance_to_walls(wx, wy) >= clearance)
+        samples = [compose(displacement.world_to_map, (x, y, 0.0))[:2] for x, y in zip(wx[free], wy[free])]
+        self.points = np.array(samples).reshape(-1, 2)
+        self.offsets = np.array([displacement.at((x, y, 0.0))[:2] for x, y in self.points]).reshape(-1, 2)
+
+    def __call__(self, xs, ys):
+        xs, ys = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
+        if len(self.points) == 0:
+            return np.zeros(xs.shape), np.zeros(ys.shape)
+        flat = np.stack([xs.ravel(), ys.ravel()], axis=1)
+        distances, nearest = cKDTree(self.points).query(flat, k=min(NEAREST_SAMPLES, len(self.points)))
+        weights = 1.0 / (distances.reshape(len(flat), -1) + self.spacing / 4.0)
+        weights /= weights.sum(axis=1, keepdims=True)
+        nearest = nearest.reshape(len(flat), -1)
+        return ((weights * self.offsets[nearest, 0]).sum(axis=1).reshape(xs.shape),
+                (weights * self.offsets[nearest, 1]).sum(axis=1).reshape(ys.shape))
 
 
 def offset_grid(reach, step, yaws):

@@ -202,7 +202,8 @@ def run_metrics(run, start=None, found=None, world=None):
     return metrics
 
 
-def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.01, min_length=0.1):
+def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.01, min_length=0.1,
+               displacement=None):
     """Stretches of true wall the map has lost: [(length m, (x, y) in the map frame)], longest first.
 
     A point inside a wall (sampled every step metres) is lost when no
@@ -212,7 +213,10 @@ def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.0
     stretches shorter than min_length are left out (the planner's
     inflation closes them). grid_data: the map's cells (map_io values);
     origin: the lower-left corner (x, y) of cell (0, 0); map_in_world: the
-    map frame's pose in the world (default: the start).
+    map frame's pose in the world (default: the start). displacement: where
+    the map puts each true point, (dx, dy) = displacement(xs, ys) in the map
+    frame (sim_runs.DisplacementField); without it a map SLAM turned by a
+    degree shows stretches of every far wall as lost.
     """
     data = np.asarray(grid_data)
     blocking = ndimage.binary_dilation((data == OCCUPIED) | (data == UNKNOWN), np.ones((3, 3), bool))
@@ -223,6 +227,9 @@ def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.0
     c, s = math.cos(yaw), math.sin(yaw)
     xs = c * (wx - x0) + s * (wy - y0)
     ys = -s * (wx - x0) + c * (wy - y0)
+    if displacement is not None:
+        dx, dy = displacement(xs, ys)
+        xs, ys = xs + dx, ys + dy
     cols = np.floor((xs - origin[0]) / resolution).astype(int)
     rows = np.floor((ys - origin[1]) / resolution).astype(int)
     inside = (rows >= 0) & (rows < data.shape[0]) & (cols >= 0) & (cols < data.shape[1])

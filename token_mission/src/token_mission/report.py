@@ -80,7 +80,6 @@ def summary_lines(report):
         times = ', '.join('%s %.0f' % item for item in m['phase_times'].items())  # in the order entered
         lines.append('  sim %.0f s (%s)' % (m['sim_time'], times or 'no phases'))
         if 'lost_walls' in m:
-            # Rigidly: a map SLAM turned by a degree shows stretches of every far wall as lost.
             lines.append('  map lost %s' % (', '.join('%.2f m of wall at (%.2f, %.2f)' % tuple(stretch)
                                                      for stretch in m['lost_walls']) or 'no wall'))
         closest = m.get('closest_to_walls')
@@ -177,9 +176,13 @@ def make_report(folder, worlds_dir, world_name=None):
             localized = sim_runs.map_as_localized(grid)
             report[phase].update(scores_against_map(run, found, worlds[names[phase]], localized, start))
             report[phase].update(in_world)
-            # Walls the saved map lost: phase 2's planners would drive into them.
+            # Walls the saved map lost, each looked for where the map put it: phase 2's planners would
+            # drive into them.
+            field = sim_runs.DisplacementField(sim_runs.MapDisplacement(worlds[names[phase]], localized, start),
+                                               worlds[names[phase]])
             report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
-                worlds[names[phase]], localized.data, localized.origin[:2], localized.resolution, start)]
+                worlds[names[phase]], localized.data, localized.origin[:2], localized.resolution, start,
+                displacement=field)]
         if phase == 'phase2':
             report[phase].update(tour_figures(run, in_map, folder))
         layers.trajectories.append(('phase %s true path' % phase[-1], pieces))

@@ -1,12 +1,14 @@
 import math
 import os
 
+import numpy as np
 import pytest
 import rospkg
 
 from labyrinth_sim.world import World
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
+from token_inspector import sim_runs
 from token_mission.evaluation import (Point, closest_to_walls, count_bumps, lost_walls, path_length, phase_durations,
                                       run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
 from token_mission.recording import Run
@@ -141,3 +143,16 @@ def test_a_map_of_the_world_loses_no_wall_and_a_cut_one_is_found():
     assert lost
     for length, (x, _) in lost:
         assert 0.25 <= length <= 0.35 and 0.5 <= x <= 0.9
+
+
+def test_walls_are_looked_for_where_the_map_put_them():
+    world = load_world(os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds', 'small.yaml'))
+    # The map's walls 6 cm off the world's, as where SLAM drifted: three cells at 2 cm.
+    built = (0.06, 0.0, 0.0)
+    grid = world_occupancy_map(world, 0.02, built)
+    corner = grid.origin
+    rigid = lost_walls(world, grid.data, corner[:2], grid.resolution, IDENTITY)
+    assert sum(length for length, _ in rigid) > 1.0
+    field = sim_runs.DisplacementField(sim_runs.MapDisplacement(world, grid, IDENTITY), world)
+    assert field(np.array([1.0]), np.array([1.0]))[0][0] == pytest.approx(-0.06, abs=0.015)
+    assert lost_walls(world, grid.data, corner[:2], grid.resolution, IDENTITY, displacement=field) == []
