@@ -82,7 +82,9 @@ def geodesic_distances(free, resolution, origin, start):
 
 
 def distance_at(distances, resolution, origin, point):
-    """The reference distance to a world point (inf where unreachable)."""
-    row = int((point[1] - origin[1]) / resolution)
-    col = int((point[0] - origin[0]) / resolution)
+    """The reference distance to a world point (inf where unreachable or off the grid)."""
+    row = int(math.floor((point[1] - origin[1]) / resolution))
+    col = int(math.floor((point[0] - origin[0]) / resolution))
+    if not (0 <= row < distances.shape[0] and 0 <= col < distances.shape[1]):
+        return math.inf
     return float(distances[row, col])

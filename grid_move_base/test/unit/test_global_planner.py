@@ -100,3 +100,11 @@ def test_densify_keeps_corners_and_spacing():
     steps = np.hypot(*np.diff(np.array(dense), axis=0).T)
     assert steps.max() <= 0.1 + 1e-9
     assert global_planner.path_length(dense) == pytest.approx(1.5)
+
+
+def test_the_way_to_a_point_off_the_grid_is_unknown_not_an_error():
+    free = np.ones((10, 10), bool)
+    field = geodesic.geodesic_distances(free, 0.1, (0.0, 0.0), (0.05, 0.05))
+    assert geodesic.distance_at(field, 0.1, (0.0, 0.0), (0.95, 0.05)) == pytest.approx(0.9)
+    for point in ((1.2, 0.5), (0.5, -0.05), (-0.05, 0.5)):
+        assert geodesic.distance_at(field, 0.1, (0.0, 0.0), point) == math.inf

@@ -383,7 +383,9 @@ class RevisitSighting(object):
 
     The goal is the sighting itself or, next to a wall, the nearest point
     within snap_radius where the robot's centre may be, facing the way from
-    the robot, so that the camera looks on along it.
+    the robot, so that the camera looks on along it. A sighting the current
+    map leaves no such point for (a wall mapped over it since) is an
+    attempt too, without a goal.
 
     A GoalClient has ``available()``, ``costmap_of(slam_map)`` (the costmap
     its goals are planned on, kept while the map object stays the same),
@@ -415,8 +417,8 @@ class RevisitSighting(object):
         return self.target is not None
 
     def act(self, percepts):
-        if self._sent is not self.target:
-            self._send(percepts)
+        if self._sent is not self.target and not self._send(percepts):
+            return self._give_up()
         command = self.goals.drive(percepts)
         way_left = distance_at(self._way[0], self._way[1], self._way[2], percepts.pose[:2])
         if math.isfinite(way_left):
@@ -425,13 +427,19 @@ class RevisitSighting(object):
             if not self.progress.stalled(percepts.time):
                 return command
             self.terminate()
+        return self._give_up()
+
+    def _give_up(self):
         self.target.attempts += 1
         self.target = self._sent = None
         return 0.0, 0.0
 
     def _send(self, percepts):
+        """Send the target's goal; False when the map leaves no place to stand near it."""
         costmap = self.goals.costmap_of(percepts.map)
-        goal = self._goal_point(self.target, costmap)
+        goal = open_point_near(costmap, self.target.x, self.target.y, self.snap_radius)
+        if goal is None:
+            return False
         pose = percepts.pose
         self.goals.send((goal[0], goal[1], math.atan2(goal[1] - pose[1], goal[0] - pose[0])), percepts)
         if self._way_to is not self.target:
@@ -440,6 +448,7 @@ class RevisitSighting(object):
             self._way_to = self.target
         self._sent = self.target
         self.progress.reset()
+        return True
 
     def terminate(self):
         """Another behaviour drives: a move_base must stop driving this goal."""

@@ -370,6 +370,19 @@ def test_a_failed_goal_counts_as_an_attempt():
     assert not revisit.applicable(snapshot)
 
 
+def test_a_sighting_the_map_has_walled_over_is_an_attempt_without_a_goal():
+    # random:2:angled (real stack, 9786a3e): the SLAM map later put a wall where the camera
+    # had seen a token, and computing the way to it stopped the node.
+    sightings = Sightings()
+    seen(sightings, 1.5, 0.9)       # 0.6 m beyond the corridor's wall: no place to stand within 0.3 m
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals, snap_radius=0.3)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map())
+    assert revisit.applicable(snapshot)
+    assert revisit.act(snapshot) == (0.0, 0.0)
+    assert goals.sent == [] and sightings.sightings[0].attempts == 1 and revisit.target is None
+
+
 def test_a_goal_the_robot_gets_nowhere_on_is_cancelled_as_an_attempt():
     sightings = Sightings()
     seen(sightings, 2.0, 0.0)
