@@ -47,8 +47,7 @@ def offsets(reach, step, yaw_reach, yaw_step):
     steps = steps - steps[np.argmin(np.abs(steps))]
     yaws = np.arange(-yaw_reach, yaw_reach + 1e-9, yaw_step)
     yaws = yaws - yaws[np.argmin(np.abs(yaws))]
-    grid = np.array(np.meshgrid(steps, steps, yaws, indexing="ij")).reshape(3, -1).T
-    return grid
+    return np.array(np.meshgrid(steps, steps, yaws, indexing="ij")).reshape(3, -1).T
 
 
 class WallDistance(object):
@@ -85,7 +84,8 @@ class WallDistance(object):
 
 
 def log_scores(walls, anchor, candidates):
-    """Log likelihood of the anchor's scan at each (dx, dy, dyaw) correction of its pose, plus the prior."""
+    """Per (dx, dy, dyaw) correction of the anchor's pose: the scan's log likelihood plus the prior,
+    and each return's distance to the nearest wall."""
     x, y, yaw = anchor.pose
     points = np.asarray(anchor.points, dtype=float)
     # The returns in the map frame, relative to the scan pose's position (the correction turns about it).
