@@ -21,8 +21,8 @@ nearer a wall than the wanted clearance is pushed back out along the
 clearance gradient. The rope wraps each wall end at that clearance, and
 the length approaches the geodesic shortest path of a robot that much
 wider (measured against the true world in test_global_planner). Going
-round a wall end costs pi times the extra clearance, so it is kept small; the local controller keeps its own margin from the
-walls it sees.
+round a wall end costs pi times the extra clearance, so it is kept small;
+the local controller keeps its own margin from the walls it sees.
 """
 
 import heapq
