@@ -86,19 +86,17 @@ class TokenMission(object):
             **params.get("token_pass", {})))
         self.phase = SEARCHING if skip_roundtrip else MAPPING
 
+    def _search_behaviour(self, kind):
+        return next((b for b in self.search.behaviours if isinstance(b, kind)), None)
+
     def revisit_target(self):
         """The Sighting the search is driving to, or None."""
-        for behaviour in self.search.behaviours:
-            if isinstance(behaviour, RevisitSighting):
-                return behaviour.target
-        return None
+        revisit = self._search_behaviour(RevisitSighting)
+        return None if revisit is None else revisit.target
 
     def crossing(self):
         """Map (x, y) of the search's last token crossing, or None."""
-        for behaviour in self.search.behaviours:
-            if isinstance(behaviour, CaptureToken):
-                return behaviour.crossing
-        return None
+        return self._search_behaviour(CaptureToken).crossing
 
     def step(self, percepts):
         events = []

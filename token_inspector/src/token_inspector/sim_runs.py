@@ -180,13 +180,14 @@ class DisplacementField(object):
         samples = [compose(displacement.world_to_map, (x, y, 0.0))[:2] for x, y in zip(wx[free], wy[free])]
         self.points = np.array(samples).reshape(-1, 2)
         self.offsets = np.array([displacement.at((x, y, 0.0))[:2] for x, y in self.points]).reshape(-1, 2)
+        self.tree = cKDTree(self.points) if len(self.points) else None
 
     def __call__(self, xs, ys):
         xs, ys = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
-        if len(self.points) == 0:
+        if self.tree is None:
             return np.zeros(xs.shape), np.zeros(ys.shape)
         flat = np.stack([xs.ravel(), ys.ravel()], axis=1)
-        distances, nearest = cKDTree(self.points).query(flat, k=min(NEAREST_SAMPLES, len(self.points)))
+        distances, nearest = self.tree.query(flat, k=min(NEAREST_SAMPLES, len(self.points)))
         weights = 1.0 / (distances.reshape(len(flat), -1) + self.spacing / 4.0)
         weights /= weights.sum(axis=1, keepdims=True)
         nearest = nearest.reshape(len(flat), -1)
