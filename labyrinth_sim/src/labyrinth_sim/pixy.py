@@ -99,9 +99,16 @@ class PixyModel(object):
 
         rng draws the centre jitter when jitter_px > 0.
         """
+        x, y, yaw = pose
+        centre_x = x + math.cos(yaw) * self.forward
+        centre_y = y + math.sin(yaw) * self.forward
+        reach = math.hypot(self.half_along, self.half_across)
         blocks = []
         for token in tokens:
             half = token.size / 2.0
+            # Clipping every token's square at the Pixy's 50 Hz was the simulator's largest cost.
+            if math.hypot(token.x - centre_x, token.y - centre_y) > reach + half * math.sqrt(2.0):
+                continue
             corners = self.to_image(pose, rectangle_corners(
                 token.x, token.y, half, half, token.yaw))
             visible = list(corners)
