@@ -10,8 +10,5 @@
   <exec_depend>current_pos</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
-  <!-- The tests also drive labyrinth_sim's plain-Python robot and lidar. It is not declared
-       here: labyrinth_sim depends on token_detector, whose phase 1 search runs this package's
-       navigator, and catkin would see a cycle. -->
   <test_depend>python3-pytest</test_depend>
 </package>

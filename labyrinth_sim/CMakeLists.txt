@@ -7,7 +7,7 @@ catkin_python_setup()
 
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/simulator scripts/world_map scripts/bench_camera.py scripts/bench_simulation.py
+catkin_install_python(PROGRAMS scripts/simulator scripts/world_map scripts/sim_teleport
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

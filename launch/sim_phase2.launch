@@ -20,7 +20,7 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
-  <node if="$(arg teleport)" pkg="token_inspector" type="sim_teleport" name="sim_teleport">
+  <node if="$(arg teleport)" pkg="labyrinth_sim" type="sim_teleport" name="sim_teleport">
     <param name="x" value="$(arg start_x)"/>
     <param name="y" value="$(arg start_y)"/>
     <param name="yaw" value="$(arg start_yaw)"/>

@@ -12,4 +12,6 @@
   <exec_depend>pixy_node</exec_depend>
   <exec_depend>raspicam_node</exec_depend>
   <exec_depend>turtlebot3_bringup</exec_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-rospkg</test_depend>
 </package>

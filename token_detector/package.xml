@@ -30,9 +30,6 @@
   <exec_depend>gmapping</exec_depend>
   <exec_depend>turtlebot3_bringup</exec_depend>
   <exec_depend>turtlebot3_slam</exec_depend>
-  <!-- The unit tests also drive labyrinth_sim's plain-Python robot and sensors. It is not
-       declared here: labyrinth_sim depends on this package's camera calibration grid, and
-       catkin would see a cycle. -->
   <test_depend>python3-pytest</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>rosgraph</test_depend>

@@ -11,13 +11,10 @@ generate_messages(DEPENDENCIES nav_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime nav_msgs)
 
 catkin_install_python(PROGRAMS scripts/inspector scripts/pathfinder scripts/scheduler_server
-  scripts/sim_teleport scripts/bench_tour.py scripts/bench_phase2.py scripts/bench_gate.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch param rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/scheduler.test)
-  add_rostest(test/phase2_lab.test)
-  add_rostest(test/phase2_lab_5token.test)
 endif()

@@ -37,7 +37,6 @@
   <exec_depend>move_base</exec_depend>
   <exec_depend>turtlebot3_bringup</exec_depend>
   <exec_depend>turtlebot3_navigation</exec_depend>
-  <test_depend>labyrinth_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

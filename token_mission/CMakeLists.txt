@@ -8,7 +8,8 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS scripts/mission_recorder scripts/mission_report scripts/run_mission
-  scripts/bench_phase1.py scripts/bench_mission.py
+  scripts/bench_phase1.py scripts/bench_mission.py scripts/bench_phase2.py scripts/bench_tour.py
+  scripts/bench_gate.py scripts/bench_camera.py scripts/bench_simulation.py scripts/make_detection_bag.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -18,4 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rviz_phase1_view.test)
   add_rostest(test/rviz_phase2_view.test)
   add_rostest(test/phase1_small.test)
+  add_rostest(test/phase2_lab.test)
+  add_rostest(test/phase2_lab_5token.test)
 endif()

@@ -10,7 +10,7 @@ on phase 1's map and tokens, and the mission report in OUT/WORLD/. The generated
 plain and with each of --options (rooms, 45-degree walls). The table has a row per
 world: phase 1
 tokens found/true, position error median/max against the saved map (where it puts each
-true token, token_inspector.sim_runs.MapDisplacement) and in the world frame, phase 1 sim time, the metres
+true token, token_mission.sim_runs.MapDisplacement) and in the world frame, phase 1 sim time, the metres
 of true wall phase 1's map lost (token_mission.evaluation.lost_walls); phase 2
 localization sim time, tokens visited/found, driven/optimal tour ratio (the
 optimum over the saved map's geodesics from the true pose where the tour

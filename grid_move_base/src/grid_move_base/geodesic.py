@@ -1,9 +1,9 @@
-"""Reference shortest paths for a round robot, to measure planners against.
+"""Shortest paths for a round robot on a free-space grid.
 
-The free configuration space is every point at least ``radius`` from a solid
-region: either of the true world (``world_free_space``) or of the map the
-planner sees (``costmap_free_space``: the cells not closer than the inscribed
-radius). Distances are Dijkstra's on a fine grid whose moves are all steps
+The free configuration space is every point at least the robot's radius from
+a solid region: of the map the planner sees (``costmap_free_space``: the
+cells not closer than the inscribed radius), or of a simulator world for the
+benchmarks (labyrinth_sim.world_map.world_free_space). Distances are Dijkstra's on a fine grid whose moves are all steps
 (dr, dc) with |dr|, |dc| <= 3 and gcd 1: 32 directions, no two more than
 18.4 deg apart, so a straight line is overestimated by at most
 1 / cos(9.2 deg) - 1 = 1.3 %, far less than the 8 % of an 8-connected grid.
@@ -13,7 +13,6 @@ A move is allowed when the cells it passes through are all free.
 import math
 
 import numpy as np
-from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
@@ -26,18 +25,6 @@ def moves():
     """(dr, dc) of the 32 grid moves."""
     return [(dr, dc) for dr in range(-MAX_STEP, MAX_STEP + 1) for dc in range(-MAX_STEP, MAX_STEP + 1)
             if (dr or dc) and math.gcd(abs(dr), abs(dc)) == 1]
-
-
-def world_free_space(world, radius, resolution):
-    """(free grid, origin) of the points at least radius from the world's walls."""
-    x_min, y_min, x_max, y_max = world.bounds
-    cols = int(math.ceil((x_max - x_min) / resolution))
-    rows = int(math.ceil((y_max - y_min) / resolution))
-    gx, gy = np.meshgrid(x_min + (np.arange(cols) + 0.5) * resolution,
-                         y_min + (np.arange(rows) + 0.5) * resolution)
-    open_space = ~world.is_solid(gx, gy)
-    clearance = ndimage.distance_transform_edt(open_space) * resolution
-    return clearance >= radius, (x_min, y_min)
 
 
 def costmap_free_space(costmap):

@@ -1,6 +1,6 @@
 """detect_from_bag on the drive fixture, run as the command a user runs.
 
-The fixture (test/fixtures/detection_drive.bag, from make_detection_bag.py)
+The fixture (test/fixtures/detection_drive.bag, from token_mission's make_detection_bag.py)
 drives over token 0 of the small world; its JSON holds the true poses.
 """
 

@@ -1,17 +1,19 @@
-"""Wall following: each behaviour on hand-made percepts, then closed loop."""
-
+"""Wall following: each behaviour on hand-made percepts (the closed-loop round trips are
+token_mission's test_wall_following_closed_loop.py)."""
 import math
 
 import numpy as np
 import pytest
 
-from closed_loop import ClosedLoop
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
-from token_detector.wall_following import (MAX_ANGULAR, MAX_LINEAR, FindWall, FollowWall,
-                                           TurnTowardsWall, WallFollower, WallFollowingParams)
+from token_detector.wall_following import (MAX_ANGULAR, MAX_LINEAR, FindWall, FollowWall, TurnTowardsWall,
+                                           WallFollower, WallFollowingParams)
+
 
 PARAMS = WallFollowingParams()
+
+
 FAR = math.inf
 
 
@@ -157,41 +159,3 @@ def test_larger_wall_distance_for_phase_two():
     wide = WallFollowingParams(wall_distance=0.3, detection_distance=0.4)
     assert FollowWall(wide).act(straight_wall(0.3))[1] == pytest.approx(0.0, abs=1e-9)
     assert FollowWall(wide).act(straight_wall(0.2))[1] < 0.0
-
-
-def run_round_trip(world_name, max_time, dropout_rate=0.0):
-    """Map-phase behaviours until the monitor reports the round trip."""
-    loop = ClosedLoop(world_name, dropout_rate=dropout_rate)
-    monitor = RoundtripMonitor()
-    behaviours = [WallFollower(monitor=monitor), FindWall()]
-    while not monitor.done and loop.robot.time < max_time:
-        snapshot = loop.percepts()
-        behaviour = next(b for b in behaviours if b.applicable(snapshot))
-        loop.step(behaviour.act(snapshot))
-    return loop, monitor
-
-
-def visited_cells(path, cell):
-    return set((int(x // cell), int(y // cell)) for x, y, _ in path)
-
-
-def test_round_trip_of_the_small_world_without_bumps():
-    loop, monitor = run_round_trip("small", max_time=400.0, dropout_rate=0.05)
-    assert monitor.done
-    assert loop.robot.bumps == 0
-    # Round the dividing piece: both arms of the U and the passage above it.
-    xs = [x for x, _, _ in loop.path]
-    ys = [y for _, y, _ in loop.path]
-    assert min(xs) < 0.5 and max(xs) > 1.5 and max(ys) > 1.5
-    # Back where the wall following started (true pose, not just the monitor's view).
-    end = loop.map_pose()
-    assert math.hypot(end[0] - monitor.start[0], end[1] - monitor.start[1]) <= 0.2
-
-
-def test_round_trip_of_the_lab_world_without_bumps():
-    loop, monitor = run_round_trip("lab", max_time=3000.0)
-    assert monitor.done
-    assert loop.robot.bumps == 0
-    # The lab is 13 x 10 cells of 0.6 m; left-wall following from the outer
-    # wall passes through every cell of the part connected to it.
-    assert len(visited_cells(loop.path, 0.6)) == 13 * 10

@@ -8,7 +8,7 @@ import rospkg
 from labyrinth_sim.world import World
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
-from token_inspector import sim_runs
+from token_mission import sim_runs
 from token_mission.evaluation import (Point, closest_to_walls, count_bumps, lost_walls, path_length, phase_durations,
                                       run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
 from token_mission.recording import Run

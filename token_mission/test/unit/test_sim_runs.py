@@ -11,8 +11,8 @@ from labyrinth_sim.world import Token
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import centred_origin
-from token_inspector import sim_runs
-from token_inspector.sim_runs import MapDisplacement, RunRecord, true_tokens_in_map
+from token_mission import sim_runs
+from token_mission.sim_runs import MapDisplacement, RunRecord, true_tokens_in_map
 
 SMALL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "labyrinth_sim",
                      "worlds", "small.yaml")
@@ -109,7 +109,9 @@ def test_map_displacement_is_nil_on_a_true_map_and_finds_a_map_built_off_its_fra
 
 
 def test_the_displacement_scores_with_phase_2s_amcl_sensor_model():
-    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "param", "amcl.yaml")) as f:
+    amcl_yaml = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "token_inspector",
+                             "param", "amcl.yaml")
+    with open(amcl_yaml) as f:
         amcl = yaml.safe_load(f)
     assert (amcl["laser_z_hit"], amcl["laser_z_rand"], amcl["laser_sigma_hit"]) == (
         sim_runs.AMCL_Z_HIT, sim_runs.AMCL_Z_RAND, sim_runs.AMCL_SIGMA_HIT)

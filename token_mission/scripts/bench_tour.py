@@ -23,8 +23,8 @@ import time
 
 import numpy as np
 
-from grid_move_base.world_grid import rasterize
 from labyrinth_sim.world_loaders import load_world
+from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import load_map
 from token_detector.token_registry import Token, read_tokens
 from token_inspector import tour
@@ -44,9 +44,9 @@ def environments():
                read_tokens(os.path.join(folder, "token_positions.json")))
     for path in sorted(glob.glob(os.path.join(ROOT, "labyrinth_sim", "worlds", "*.yaml"))):
         world = load_world(path)
-        data, origin = rasterize(world, 0.05)
+        grid = world_occupancy_map(world, 0.05)
         tokens = [Token(t.name, t.x, t.y, 0.0, False) for t in world.tokens]
-        yield "world/" + world.name, data, 0.05, origin, tokens
+        yield "world/" + world.name, grid.data, 0.05, grid.origin, tokens
 
 
 def straight_lines(tokens):

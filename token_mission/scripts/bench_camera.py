@@ -7,16 +7,13 @@ driving the robot around a circle so walls and tokens move through the view.
 
 import argparse
 import os
-import sys
 import time
 from collections import namedtuple
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "src"))
-from labyrinth_sim.camera_model import CameraModel  # noqa: E402
-from labyrinth_sim.camera_render import CameraRenderer, encode_jpeg  # noqa: E402
+from labyrinth_sim.camera_model import CameraModel
+from labyrinth_sim.camera_render import CameraRenderer, encode_jpeg
 
 GRID_CSV = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                         "token_detector", "config", "camera_grid_410x308.csv")

@@ -34,7 +34,7 @@ from labyrinth_sim.world_loaders import load_world, resolve_world
 from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import centred_origin, load_map, save_map
 from token_detector.token_registry import Token, write_tokens
-from token_inspector import sim_runs
+from token_mission import sim_runs
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 LAB_MAPS = [os.path.join(ROOT, "maps", "lab", name, "saved-map.yaml")

@@ -72,7 +72,8 @@ class MissionLoop(ClosedLoop):
 
     def __init__(self, world_name, seed=0, control_period=0.1):
         ClosedLoop.__init__(self, world_name, seed=seed, control_period=control_period)
-        grid = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "camera_grid_410x308.csv")
+        grid = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "token_detector",
+                            "config", "camera_grid_410x308.csv")
         self.renderer = CameraRenderer(CameraModel.from_grid_csv(grid), lighting=0.5,
                                        noise_std=3.0, seed=seed)
         self.detector = RaspicamDetector(GroundProjection.from_grid_csv(grid))

@@ -13,7 +13,7 @@ Next to the bag goes the ground truth as JSON: the true tokens, and for
 every camera frame and every Pixy message the true robot pose, the tokens
 the camera sees whole and the tokens under the Pixy's view.
 
-    python3 token_detector/test/make_detection_bag.py [OUT_DIR]
+    python3 token_mission/scripts/make_detection_bag.py [OUT_DIR]
 
 Deterministic (fixed seed): rerunning it reproduces the committed fixture.
 """
@@ -121,7 +121,7 @@ def record(out_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("out_dir", nargs="?", default=os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "fixtures"))
+        rospkg.RosPack().get_path("token_detector"), "test", "fixtures"))
     args = parser.parse_args()
     if not os.path.isdir(args.out_dir):
         os.makedirs(args.out_dir)

@@ -4,12 +4,12 @@ import math
 import numpy as np
 
 from current_pos.planar import normalize_angle
-from grid_move_base import closed_loop
+from token_mission import navigator_loop
 from grid_move_base.navigator import SUCCEEDED, Navigator
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
 
-from test_global_planner import random_goals
+from test_global_planner_on_worlds import random_goals
 
 
 def run_goals(world, data, origin, count, seed):
@@ -20,7 +20,7 @@ def run_goals(world, data, origin, count, seed):
     rng = np.random.RandomState(seed)
     for x, y in random_goals(world, count, seed):
         yaw = rng.uniform(-math.pi, math.pi)
-        outcome = closed_loop.drive_to(nav, robot, lidar, (x, y, yaw))
+        outcome = navigator_loop.drive_to(nav, robot, lidar, (x, y, yaw))
         where = "goal (%.2f, %.2f, %.2f): %s %s" % (x, y, yaw, outcome.state, nav.message)
         assert outcome.state == SUCCEEDED, where
         assert outcome.bumps == 0, where
@@ -51,9 +51,9 @@ def test_a_wall_the_map_lost_is_driven_round_now_and_planned_round_later(lab):
     assert nav.make_plan(below, above)[1] < 1.0
     robot = Robot(world, drift=OdometryDrift.perfect(), pose=below)
     lidar = Lidar(world, seed=3)
-    outcome = closed_loop.drive_to(nav, robot, lidar, above)
+    outcome = navigator_loop.drive_to(nav, robot, lidar, above)
     assert outcome.state == SUCCEEDED and outcome.bumps == 0, nav.message
-    outcome = closed_loop.drive_to(nav, robot, lidar, below)
+    outcome = navigator_loop.drive_to(nav, robot, lidar, below)
     assert outcome.state == SUCCEEDED and outcome.bumps == 0, nav.message
     nav.set_goal(above, robot.pose, robot.time)
     assert nav.plan_length > 5.0

@@ -28,7 +28,7 @@ import roslaunch
 from current_pos.planar import yaw_from_quaternion
 from labyrinth_sim.world_loaders import load_world
 from token_detector.token_registry import read_tokens
-from token_inspector import sim_runs
+from token_mission import sim_runs
 
 TIME_LIMIT = 400.0          # sim s for the whole phase
 RESTART_AFTER = 2           # visited tokens before the scheduler is killed
