@@ -6,7 +6,7 @@
   <arg name="debug" default="false" doc="Show the active behaviour in the console"/>
   <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="open_rviz" default="true" doc="Open rviz with the phase 1 view"/>
-  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_move_base's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
+  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_navigation's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
 
   <include file="$(find token_detector)/launch/custom_slam.launch">
     <arg name="open_rviz" value="$(arg open_rviz)"/>

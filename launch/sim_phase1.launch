@@ -8,7 +8,7 @@
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
-  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_move_base's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
+  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_navigation's navigator in token_detector) or move_base (phase 2's move_base, started beside the SLAM)"/>
 
   <include file="$(find labyrinth_sim)/launch/simulation.launch">
     <arg name="world" value="$(arg world)"/>

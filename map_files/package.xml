@@ -7,8 +7,8 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>grid_navigation</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -11,7 +11,7 @@
   <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>grid_move_base</exec_depend>
+  <exec_depend>grid_navigation</exec_depend>
   <exec_depend>map_files</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

@@ -13,11 +13,10 @@
   <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>grid_move_base</exec_depend>
+  <exec_depend>grid_navigation</exec_depend>
   <exec_depend>map_files</exec_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
-  <exec_depend>particle_localization</exec_depend>
   <exec_depend>pixy_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>

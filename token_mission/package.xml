@@ -9,10 +9,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>grid_move_base</exec_depend>
+  <exec_depend>grid_navigation</exec_depend>
   <exec_depend>labyrinth_sim</exec_depend>
   <exec_depend>map_files</exec_depend>
-  <exec_depend>particle_localization</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>

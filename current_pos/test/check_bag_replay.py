@@ -23,7 +23,7 @@ from nav_msgs.msg import Odometry
 from tf2_msgs.msg import TFMessage
 
 from current_pos.msg import PoseTF
-from current_pos.planar import compose, normalize_angle, quaternion_from_yaw
+from grid_navigation.planar import compose, normalize_angle, quaternion_from_yaw
 
 START = 1000.0          # bag start time, s (non-zero, like a real clock)
 DURATION = 10.0         # s

@@ -17,7 +17,7 @@ from geometry_msgs.msg import PointStamped, Pose2D, PoseStamped, Twist, Vector3
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CompressedImage, LaserScan
 
-from current_pos.planar import normalize_angle, yaw_from_quaternion
+from grid_navigation.planar import normalize_angle, yaw_from_quaternion
 from labyrinth_sim.lidar import MOUNT_X, accuracy_bound
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.topic_recorder import Recorder

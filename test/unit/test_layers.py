@@ -17,7 +17,7 @@ import rospkg
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 LAYERS = {
-    "pixy_msgs": 1, "current_pos": 1, "grid_move_base": 1, "map_files": 1, "particle_localization": 1,
+    "pixy_msgs": 1, "current_pos": 1, "grid_navigation": 1, "map_files": 1,
     "token_detector": 2, "token_inspector": 2, "token_bringup": 2,
     "labyrinth_sim": 3,
     "token_mission": 4,

@@ -6,7 +6,7 @@
   <arg name="debug" default="false" doc="Show debug messages (active behaviour) in the console"/>
   <arg name="output_dir" default="$(env HOME)/killerrobot" doc="Where token_positions.json and saved-map.yaml/.pgm are written"/>
   <arg name="shutdown_when_finished" default="false" doc="Exit once all tokens are found (scripted runs); otherwise stand still until Ctrl-C"/>
-  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_move_base's navigator in the node) or move_base (the move_base action; start token_inspector move_base.launch beside)"/>
+  <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_navigation's navigator in the node) or move_base (the move_base action; start token_inspector move_base.launch beside)"/>
 
   <node pkg="token_detector" type="token_detector" name="token_detector" output="screen"
         required="$(arg shutdown_when_finished)">

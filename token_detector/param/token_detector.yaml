@@ -80,7 +80,7 @@ revisit_sighting:
   progress_time: 30.0       # s
   progress_distance: 0.5    # m
 
-# What drives to the sightings: in_process, grid_move_base's planner and local
+# What drives to the sightings: in_process, grid_navigation's planner and local
 # controller in this node, on the SLAM map; move_base, the move_base action (a
 # move_base beside the SLAM, as in phase 2; without one, the search follows walls).
 # in_process is the default: measured on the lab world, see the README.

@@ -25,7 +25,7 @@ import sys
 
 import numpy as np
 
-from current_pos.planar import compose, normalize_angle
+from grid_navigation.planar import compose, normalize_angle
 from labyrinth_sim.lidar import MOUNT_X, MOUNT_Y
 from map_files.map_io import load_map
 from token_inspector.localizer import LocalizationGate, estimate_from_covariance

@@ -112,7 +112,7 @@ def monitor(args):
     from rosgraph_msgs.msg import Log
     from sensor_msgs.msg import LaserScan
 
-    from current_pos.planar import yaw_from_quaternion
+    from grid_navigation.planar import yaw_from_quaternion
 
     world = resolve_world(args.world, WORLDS)
     distances = sim_runs.map_distances(args.map, args.tokens)

@@ -25,7 +25,7 @@ from geometry_msgs.msg import PointStamped, Pose2D, PoseStamped
 from rosgraph_msgs.msg import Log
 
 import roslaunch
-from current_pos.planar import yaw_from_quaternion
+from grid_navigation.planar import yaw_from_quaternion
 from labyrinth_sim.world_loaders import load_world
 from token_detector.token_registry import read_tokens
 from token_mission import sim_runs

@@ -12,7 +12,7 @@ import math
 import numpy as np
 from scipy import ndimage
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import OccupancyMap
 
 OCCUPIED, FREE = 100, 0

@@ -4,7 +4,7 @@ import os
 import numpy as np
 import pytest
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import OCCUPIED, world_occupancy_map
 

@@ -7,7 +7,7 @@ import numpy as np
 from geometry_msgs.msg import Quaternion
 from nav_msgs.msg import OccupancyGrid
 
-from current_pos.planar import quaternion_from_yaw, yaw_from_quaternion
+from grid_navigation.planar import quaternion_from_yaw, yaw_from_quaternion
 from map_files.map_io import OccupancyMap
 
 

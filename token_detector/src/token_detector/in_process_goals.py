@@ -1,4 +1,4 @@
-"""RevisitSighting's GoalClient that drives in this node: grid_move_base's Navigator.
+"""RevisitSighting's GoalClient that drives in this node: grid_navigation's Navigator.
 
 The move_base stand-in's planner and local controller run in the detector's
 control loop, on the SLAM map, and ``drive`` returns their command. It is
@@ -35,9 +35,9 @@ import math
 
 import numpy as np
 
-from current_pos.planar import compose
-from grid_move_base.costmap import LETHAL
-from grid_move_base.navigator import ACTIVE, SUCCEEDED, Navigator
+from grid_navigation.planar import compose
+from grid_navigation.costmap import LETHAL
+from grid_navigation.navigator import ACTIVE, SUCCEEDED, Navigator
 
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED
 from token_detector.percepts import BASE_SCAN
@@ -73,7 +73,7 @@ def blind_zone_walls(costmap, lidar, reference, blind_range=BLIND_RANGE):
 
 
 class InProcessGoals(object):
-    """GoalClient over a grid_move_base Navigator stepped by ``drive``."""
+    """GoalClient over a grid_navigation Navigator stepped by ``drive``."""
 
     def __init__(self, resume_after=0.5, max_speed=0.22, control_period=0.1, vx_samples=6, vth_samples=9,
                  planner_period=10.0):

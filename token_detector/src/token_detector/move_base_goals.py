@@ -8,7 +8,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from current_pos.planar import quaternion_from_yaw
+from grid_navigation.planar import quaternion_from_yaw
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, SlamCostmap
 
 WAITING = (GoalStatus.PENDING, GoalStatus.ACTIVE)

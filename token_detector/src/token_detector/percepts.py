@@ -14,7 +14,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from grid_move_base.scan import scan_points
+from grid_navigation.scan import scan_points
 
 # Sector name -> (centre, half width) in degrees, counter-clockwise from the
 # front. The seed looked at 30 degree wide cones; the rear is of no use to a

@@ -15,7 +15,7 @@ their own threads.
 import bisect
 import threading
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 
 
 class PoseHistory(object):

@@ -10,7 +10,7 @@ distances away (about 0.15 m in 0.55 m corridors), but facing the other way.
 
 import math
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 
 
 class RoundtripMonitor(object):

@@ -18,7 +18,7 @@ ended without one (the token was not there, or could not be reached).
 
 import math
 
-from current_pos.planar import compose
+from grid_navigation.planar import compose
 
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
 

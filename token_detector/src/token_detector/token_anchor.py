@@ -21,7 +21,7 @@ from collections import namedtuple
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import corner_of_centred_origin
 
 Anchor = namedtuple("Anchor", "pose points")

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from current_pos.planar import compose, inverse
-from grid_move_base.costmap import INSCRIBED, costmap_from_occupancy
+from grid_navigation.planar import compose, inverse
+from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
 from map_files.map_io import OccupancyMap
 from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,
                                        MoveTowardsToken, RevisitSighting, SlamCostmap, StepOntoToken,

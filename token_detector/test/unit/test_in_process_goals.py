@@ -1,11 +1,11 @@
-"""InProcessGoals: grid_move_base's navigator driving RevisitSighting's goals in the node."""
+"""InProcessGoals: grid_navigation's navigator driving RevisitSighting's goals in the node."""
 
 import math
 
 import numpy as np
 
-from current_pos.planar import compose
-from grid_move_base.costmap import costmap_from_occupancy
+from grid_navigation.planar import compose
+from grid_navigation.costmap import costmap_from_occupancy
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, RevisitSighting
 from token_detector.in_process_goals import BLIND_RANGE, InProcessGoals, blind_zone_walls
 from token_detector.percepts import BASE_SCAN, Percepts

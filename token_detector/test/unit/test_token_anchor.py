@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import OccupancyMap
 from token_detector.token_anchor import Anchor, WallDistance, correction, relocate
 from token_detector.token_registry import TokenRegistry

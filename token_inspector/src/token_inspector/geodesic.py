@@ -1,8 +1,8 @@
 """Path lengths on the map between the robot and the tokens.
 
-The robot's centre may go where grid_move_base's planner lets it: the cells
+The robot's centre may go where grid_navigation's planner lets it: the cells
 of the inflated costmap outside the inscribed band (``costmap_free_space``).
-Lengths are grid_move_base's reference geodesic on that free space: Dijkstra
+Lengths are grid_navigation's reference geodesic on that free space: Dijkstra
 with 32 move directions, at most 1.3 % above the true shortest path. One
 Dijkstra run from a token gives its distance to every cell at once, so
 ``TokenDistances`` keeps one such field per token and answers any
@@ -20,8 +20,8 @@ import math
 import numpy as np
 from scipy import ndimage
 
-from grid_move_base.costmap import costmap_from_occupancy, obstacle_cells
-from grid_move_base.geodesic import costmap_free_space, geodesic_distances
+from grid_navigation.costmap import costmap_from_occupancy, obstacle_cells
+from grid_navigation.geodesic import costmap_free_space, geodesic_distances
 from map_files.map_msgs import occupancy_map_from_msg
 
 # Farthest a point may be moved to reach free space (m): a robot localized
@@ -34,7 +34,7 @@ class GeodesicMap(object):
 
     occupancy: OccupancyGrid values (rows, cols), row 0 at the bottom;
     origin: (x, y, yaw) of cell (0, 0)'s lower-left corner, yaw 0.
-    inscribed_radius: the robot's radius (m), as for grid_move_base's costmap.
+    inscribed_radius: the robot's radius (m), as for grid_navigation's costmap.
     """
 
     def __init__(self, occupancy, resolution, origin, inscribed_radius=0.105,

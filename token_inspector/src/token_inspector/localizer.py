@@ -44,7 +44,7 @@ import math
 from collections import deque, namedtuple
 from statistics import median
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 from token_detector.behaviours import Arbiter
 from token_detector.wall_following import left_wall_behaviours
 

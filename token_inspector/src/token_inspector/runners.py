@@ -31,7 +31,7 @@ drops out of the scan. So every command passes two checks: the forward
 speed is capped by phase 1's free_speed (the straight run the footprint
 has left, percepts.free_ahead), as phase 1's WallFollower does, and the
 footprint's motion over the next ``CHECK_TIME`` must keep clear of the
-scan points (grid_move_base's check, which lets a robot already too
+scan points (grid_navigation's check, which lets a robot already too
 close move only away); else the robot only turns, or else drives slowly
 straight ahead or back, whichever gets the footprint farther from the
 scan points, until it has room to turn; or stands.
@@ -43,9 +43,9 @@ import math
 
 import numpy as np
 
-from current_pos.planar import normalize_angle
-from grid_move_base.dynamic_window import DynamicWindowController, footprint_clearance
-from grid_move_base.recovery import CHECK_TIME
+from grid_navigation.planar import normalize_angle
+from grid_navigation.dynamic_window import DynamicWindowController, footprint_clearance
+from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.behaviours import Arbiter
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
@@ -174,13 +174,13 @@ class TurnTowardsGoal(object):
     The footprint circle sits 3.2 cm behind the wheel axle, so a turn on the
     spot swings it round: with a wall close behind or beside, one way round
     (or both) presses it into the wall, the robot stalls and would push for
-    the whole recovery. The turn goes the short way if grid_move_base's
+    the whole recovery. The turn goes the short way if grid_navigation's
     turn check finds its sweep clear of the scan points, else the long way;
     with no clear way it is done, and the wall behaviours drive on from
     where the robot stands.
 
     turn_check: an object with ``turn_is_safe(angle, obstacles)``
-        (grid_move_base's DynamicWindowController, the Burger's footprint).
+        (grid_navigation's DynamicWindowController, the Burger's footprint).
     """
 
     def __init__(self, target, tolerance=0.15, k_turn=2.0, turn_check=None):

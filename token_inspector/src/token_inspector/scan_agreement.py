@@ -19,7 +19,7 @@ so that a wall 30 cm off counts as a miss.
 import numpy as np
 
 from map_files.map_io import corner_of_centred_origin
-from particle_localization.likelihood_field import LikelihoodField, occupied_cells, usable_beams
+from grid_navigation.likelihood_field import LikelihoodField, occupied_cells, usable_beams
 
 
 class ScanAgreement(object):

@@ -5,8 +5,8 @@ import os
 import numpy as np
 import pytest
 
-from grid_move_base.costmap import costmap_from_occupancy
-from grid_move_base.global_planner import make_plan
+from grid_navigation.costmap import costmap_from_occupancy
+from grid_navigation.global_planner import make_plan
 from map_files.map_io import load_map
 from token_detector.token_registry import Token, read_tokens
 from token_inspector.geodesic import GeodesicMap, TokenDistances

@@ -22,7 +22,7 @@ from collections import namedtuple
 import numpy as np
 from scipy import ndimage
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import OCCUPIED, UNKNOWN
 from token_detector.token_registry import DUPLICATE_DISTANCE
 

@@ -9,8 +9,8 @@ scan period (the LDS-01's 5 Hz), as in the ROS node.
 
 import math
 
-from grid_move_base.navigator import ACTIVE
-from grid_move_base.scan import scan_points
+from grid_navigation.navigator import ACTIVE
+from grid_navigation.scan import scan_points
 
 LIDAR_RANGE_MIN = 0.12
 LIDAR_RANGE_MAX = 3.5

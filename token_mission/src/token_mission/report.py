@@ -14,7 +14,7 @@ import os
 
 import cv2
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world import WorldError
 from labyrinth_sim.world_loaders import resolve_world
 from map_files.atomic_file import write_atomically

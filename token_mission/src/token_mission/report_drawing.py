@@ -10,7 +10,7 @@ import math
 import cv2
 import numpy as np
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import FREE, OCCUPIED
 
 TARGET_SIZE = 900       # px, the longer side of the map area

@@ -5,7 +5,7 @@ import os
 
 import numpy as np
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from labyrinth_sim.camera_model import CameraModel
 from labyrinth_sim.camera_render import CameraRenderer, encode_jpeg
 from labyrinth_sim.lidar import ANGLE_INCREMENT, ANGLE_MIN, RANGE_MIN, Lidar

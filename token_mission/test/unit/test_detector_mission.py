@@ -2,7 +2,7 @@
 import math
 
 from behaviour_loop import MissionLoop
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world_map import world_occupancy_map
 from token_detector.in_process_goals import InProcessGoals
 from token_detector.mission import DONE, FINISHED, ROUNDTRIP_COMPLETE, TokenMission

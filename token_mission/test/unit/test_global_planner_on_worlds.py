@@ -2,8 +2,8 @@
 the true walls' shortest paths."""
 import numpy as np
 
-from grid_move_base import costmap, geodesic, global_planner
-from grid_move_base.global_planner import make_plan
+from grid_navigation import costmap, geodesic, global_planner
+from grid_navigation.global_planner import make_plan
 from labyrinth_sim.world_map import world_free_space
 
 

@@ -3,9 +3,9 @@ import math
 
 import numpy as np
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 from token_mission import navigator_loop
-from grid_move_base.navigator import SUCCEEDED, Navigator
+from grid_navigation.navigator import SUCCEEDED, Navigator
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
 

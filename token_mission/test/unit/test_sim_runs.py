@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-from current_pos.planar import compose, inverse
+from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world import Token
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map

@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from grid_move_base.costmap import INSCRIBED, LETHAL, MAX_NON_LETHAL
+from grid_navigation.costmap import INSCRIBED, LETHAL, MAX_NON_LETHAL
 
 SQRT2 = math.sqrt(2.0)
 # (row step, col step, length in cells)

@@ -2,7 +2,7 @@ import math
 
 import numpy as np
 
-from grid_move_base import costmap
+from grid_navigation import costmap
 
 
 def test_inflation_follows_costmap_2d_decay():

@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from grid_move_base import costmap, geodesic, global_planner
-from grid_move_base.global_planner import PlanningError, make_plan
+from grid_navigation import costmap, geodesic, global_planner
+from grid_navigation.global_planner import PlanningError, make_plan
 
 
 def open_room():

@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 
-from particle_localization.likelihood_field import LikelihoodField, usable_beams
+from grid_navigation.likelihood_field import LikelihoodField, usable_beams
 
 
 def wall_field(**options):

@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from current_pos.planar import compose, inverse, normalize_angle, quaternion_from_yaw, yaw_from_quaternion
+from grid_navigation.planar import compose, inverse, normalize_angle, quaternion_from_yaw, yaw_from_quaternion
 
 
 @pytest.mark.parametrize('yaw', [-3.1, -1.0, 0.0, 0.5, 1.5707, 3.1])

@@ -2,7 +2,7 @@ import math
 
 import numpy as np
 
-from grid_move_base.scan import scan_points
+from grid_navigation.scan import scan_points
 
 
 def test_invalid_beams_are_dropped():

@@ -2,8 +2,8 @@ import math
 
 import numpy as np
 
-from grid_move_base import dynamic_window
-from grid_move_base.dynamic_window import ARRIVED, BLOCKED, FOLLOWING, DynamicWindowController
+from grid_navigation import dynamic_window
+from grid_navigation.dynamic_window import ARRIVED, BLOCKED, FOLLOWING, DynamicWindowController
 
 NO_SCAN = np.zeros((0, 2))
 

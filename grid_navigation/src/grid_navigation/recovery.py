@@ -8,7 +8,7 @@ wall: a recovery that bumps would make things worse.
 
 import math
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 
 CHECK_TIME = 0.5   # s of motion checked against the scan before each command
 

@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.0.2)
-project(particle_localization)
+project(grid_navigation)
 find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()

@@ -32,11 +32,11 @@ import math
 
 import numpy as np
 
-from grid_move_base import costmap as costmap_module
-from grid_move_base import global_planner
-from grid_move_base.global_planner import PlanningError, make_plan
-from grid_move_base.dynamic_window import ARRIVED, BLOCKED, DynamicWindowController
-from grid_move_base.recovery import BackOffRecovery, RotateRecovery
+from grid_navigation import costmap as costmap_module
+from grid_navigation import global_planner
+from grid_navigation.global_planner import PlanningError, make_plan
+from grid_navigation.dynamic_window import ARRIVED, BLOCKED, DynamicWindowController
+from grid_navigation.recovery import BackOffRecovery, RotateRecovery
 
 IDLE = "idle"
 ACTIVE = "active"

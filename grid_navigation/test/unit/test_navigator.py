@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from grid_move_base import navigator
-from grid_move_base.global_planner import PlanningError
-from grid_move_base.navigator import ABORTED, ACTIVE, PREEMPTED, Navigator
+from grid_navigation import navigator
+from grid_navigation.global_planner import PlanningError
+from grid_navigation.navigator import ABORTED, ACTIVE, PREEMPTED, Navigator
 
 
 def room_navigator():

@@ -39,7 +39,7 @@ import math
 
 import numpy as np
 
-from current_pos.planar import normalize_angle
+from grid_navigation.planar import normalize_angle
 
 FOLLOWING = "following"
 ROTATING = "rotating_to_goal"

@@ -16,7 +16,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from grid_move_base.costmap import INSCRIBED
+from grid_navigation.costmap import INSCRIBED
 
 MAX_STEP = 3
 

@@ -1,5 +1,0 @@
-cmake_minimum_required(VERSION 3.0.2)
-project(grid_move_base)
-find_package(catkin REQUIRED)
-catkin_python_setup()
-catkin_package()
