@@ -26,6 +26,7 @@ INSCRIBED = 253
 LETHAL = 254
 MAX_NON_LETHAL = 252
 
+INFLATION_RADIUS = 0.5    # m, global_costmap/inflation_radius
 OCCUPIED_THRESHOLD = 65   # OccupancyGrid values >= this are obstacles (map_server's 0.65)
 
 
@@ -111,7 +112,7 @@ def inflation_costs(distance, inscribed_radius, inflation_radius, cost_scaling_f
     return costs.astype(np.uint8)
 
 
-def inflate(obstacles, resolution, origin, inscribed_radius=0.105, inflation_radius=0.5,
+def inflate(obstacles, resolution, origin, inscribed_radius=0.105, inflation_radius=INFLATION_RADIUS,
             cost_scaling_factor=80.0):
     """Costmap of a boolean obstacle grid (row 0 at the bottom)."""
     obstacles = np.asarray(obstacles, dtype=bool)
@@ -123,6 +124,29 @@ def inflate(obstacles, resolution, origin, inscribed_radius=0.105, inflation_rad
     return Costmap(costs, distance, resolution, origin)
 
 
+def crop_to_free(obstacles, resolution, origin, margin=0.5):
+    """(obstacles, origin) of the bounding box of a grid's free cells, margin (m) wider.
+
+    gmapping's map is 20 m square, at 2 cm a million cells of which the lab
+    leaves some 6 % free, and every costmap, plan and geodesic over the
+    whole grid took seconds. All beyond the box is obstacle; within the
+    margin (the inflation radius) the walls stay cells, so that costs and
+    the walls seen near the free space are those of the whole grid.
+    """
+    rows, cols = np.flatnonzero(~obstacles.all(axis=1)), np.flatnonzero(~obstacles.all(axis=0))
+    if not len(rows):
+        return obstacles, tuple(origin)
+    pad = int(math.ceil(margin / resolution))
+    row0, col0 = max(int(rows[0]) - pad, 0), max(int(cols[0]) - pad, 0)
+    row1, col1 = int(rows[-1]) + pad + 1, int(cols[-1]) + pad + 1
+    c, s = math.cos(origin[2]), math.sin(origin[2])
+    u, v = col0 * resolution, row0 * resolution
+    shifted = (origin[0] + c * u - s * v, origin[1] + s * u + c * v, origin[2])
+    return obstacles[row0:row1, col0:col1], shifted
+
+
 def costmap_from_occupancy(occupancy, resolution, origin, unknown_is_lethal=True, **inflation):
-    """Inflated costmap of an OccupancyGrid-valued array."""
-    return inflate(obstacle_cells(occupancy, unknown_is_lethal), resolution, origin, **inflation)
+    """Inflated costmap of an OccupancyGrid-valued array, cropped to its free cells' box."""
+    obstacles, origin = crop_to_free(obstacle_cells(occupancy, unknown_is_lethal), resolution, origin,
+                                     inflation.get("inflation_radius", INFLATION_RADIUS))
+    return inflate(obstacles, resolution, origin, **inflation)

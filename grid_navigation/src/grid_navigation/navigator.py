@@ -104,6 +104,7 @@ class Navigator(object):
         self.map_resolution = None
         self.map_origin = None
         self._marked = None      # static obstacles plus those marked from scans, or None
+        self._planned_at = None  # when the last plan was made, until the next update
         self.state = IDLE
         self.reason = ""
         self.message = ""
@@ -115,9 +116,9 @@ class Navigator(object):
 
     def set_map(self, occupancy, resolution, origin):
         """Take a map (OccupancyGrid values, row 0 at the bottom)."""
-        self.static_obstacles = costmap_module.obstacle_cells(occupancy)
         self.map_resolution = float(resolution)
-        self.map_origin = tuple(origin)
+        self.static_obstacles, self.map_origin = costmap_module.crop_to_free(
+            costmap_module.obstacle_cells(occupancy), self.map_resolution, origin, self.p["inflation_radius"])
         self.static_costmap = self._inflate(self.static_obstacles)
         self.costmap = self.static_costmap
         self._marked = None
@@ -202,7 +203,7 @@ class Navigator(object):
         move_base would after planner_patience: nothing has changed since
         the goal arrived. Later, a failure is left to the recoveries.
         """
-        self.last_plan_time = now
+        self.last_plan_time = self._planned_at = now
         try:
             path, length = self.make_plan(pose, self.goal)
         except PlanningError as error:
@@ -227,6 +228,14 @@ class Navigator(object):
         """
         if self.state != ACTIVE:
             return 0.0, 0.0
+        if self._planned_at is not None:
+            # The robot stood while the last plan was made: a plan of the lab's 2 cm map took
+            # 1-2 s (20 s on a busy machine), 6-120 s of a 6x simulation. Counted as driving time,
+            # every update replanned, or found no progress, and the robot stood for minutes.
+            lost = max(now - self._planned_at - dt, 0.0)
+            self.last_plan_time += lost
+            self.progress_time += lost
+            self._planned_at = None
         if scan_pose is not None and len(obstacles):
             obstacles = to_current_base_frame(obstacles, scan_pose, pose)
         if self.p["goal_timeout"] > 0 and now - self.start_time > self.p["goal_timeout"]:

@@ -1,6 +1,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from grid_navigation import costmap
 
@@ -35,3 +36,20 @@ def test_rotated_origin_maps_points_consistently():
     x, y = cm.cell_to_world(2, 3)
     assert cm.world_to_cell(x, y) == (2, 3)
     assert abs(x - (1.0 - 0.25)) < 1e-9 and abs(y - (2.0 + 0.35)) < 1e-9
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.4])
+def test_the_costmap_of_the_free_cells_box_has_the_whole_grids_costs(yaw):
+    # As gmapping's map: a small room of known cells inside a large unknown grid.
+    grid = np.full((120, 150), -1, dtype=np.int8)
+    grid[40:70, 50:100] = 0
+    grid[40, 50:100] = grid[69, 50:100] = grid[40:70, 50] = grid[40:70, 99] = 100
+    grid[55, 60:80] = 100
+    origin = (1.0, -2.0, yaw)
+    whole = costmap.inflate(costmap.obstacle_cells(grid), 0.05, origin)
+    cropped = costmap.costmap_from_occupancy(grid, 0.05, origin)
+    assert cropped.shape[0] * cropped.shape[1] < whole.shape[0] * whole.shape[1] / 4
+    rows, cols = np.mgrid[0:grid.shape[0], 0:grid.shape[1]]
+    for row, col in zip(rows.ravel()[::7], cols.ravel()[::7]):
+        x, y = whole.cell_to_world(row, col)
+        assert cropped.cost_at(x, y) == whole.cost_at(x, y)

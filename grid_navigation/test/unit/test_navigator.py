@@ -75,3 +75,14 @@ def test_marks_are_cleared_when_they_cover_the_goal_or_leave_a_new_goal_no_path(
     nav.mark_scan_obstacles((0.0, 0.0, 0.0), np.array([[1.0, 0.5], [1.02, 0.5]]))
     nav.update((0.5, 0.5, 0.0), np.zeros((0, 2)), nav.p["planner_period"], 0.1)
     assert nav.state == ACTIVE
+
+
+def test_a_plan_that_takes_longer_than_the_planner_period_still_lets_the_robot_drive():
+    # In a fast simulation the node's loop stops while it plans: the next update comes 30 s of
+    # sim time later, beyond the planner period. It must drive then, not plan again.
+    nav = room_navigator()
+    pose = (0.5, 0.5, 0.0)
+    assert nav.set_goal((1.5, 0.5, 0.0), pose, 0.0) == ACTIVE
+    plan = nav.plan
+    v, _ = nav.update(pose, np.zeros((0, 2)), 30.0, 0.1)
+    assert nav.plan is plan and v > 0.0

@@ -44,7 +44,7 @@ class GeodesicMap(object):
         occupancy = np.asarray(occupancy)
         costmap = costmap_from_occupancy(occupancy, resolution, origin,
                                          inscribed_radius=inscribed_radius)
-        free, _ = costmap_free_space(costmap)
+        free, free_origin = costmap_free_space(costmap)
         if not free.any():
             raise ValueError("the map has no free space for a robot of radius %.3f m"
                              % inscribed_radius)
@@ -55,8 +55,8 @@ class GeodesicMap(object):
         self.free = free[self._crop]
         self.obstacles = obstacle_cells(occupancy)
         self.resolution = float(resolution)
-        self.origin = (origin[0] + cols.min() * self.resolution,
-                       origin[1] + rows.min() * self.resolution)
+        self.origin = (free_origin[0] + cols.min() * self.resolution,
+                       free_origin[1] + rows.min() * self.resolution)
         self._map_origin = tuple(origin[:2])
         self._map_shape = occupancy.shape
         self.snap_radius = float(snap_radius)
