@@ -33,7 +33,7 @@ import numpy as np
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import centred_origin, load_map, save_map
-from token_detector.token_registry import Token, write_tokens
+from map_files.token_file import Token, write_tokens
 from token_mission import sim_runs
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))

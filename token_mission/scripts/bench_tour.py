@@ -26,7 +26,7 @@ import numpy as np
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import load_map
-from token_detector.token_registry import Token, read_tokens
+from map_files.token_file import Token, read_tokens
 from token_inspector import tour
 from token_inspector.geodesic import GeodesicMap, TokenDistances
 from token_inspector.schedule import Scheduler, handout_order

@@ -27,7 +27,7 @@ from rosgraph_msgs.msg import Log
 import roslaunch
 from grid_navigation.planar import yaw_from_quaternion
 from labyrinth_sim.world_loaders import load_world
-from token_detector.token_registry import read_tokens
+from map_files.token_file import read_tokens
 from token_mission import sim_runs
 
 TIME_LIMIT = 400.0          # sim s for the whole phase

@@ -22,9 +22,16 @@ from collections import namedtuple
 
 import numpy as np
 
-# The camera's specifications and its mount on the Burger, as the robot's detector knows them.
-from token_detector.pixy_detector import (FOV_ACROSS, FOV_ALONG, IMAGE_HEIGHT, IMAGE_WIDTH,
-                                          PIXY_FORWARD, PIXY_HEIGHT, RED_SIGNATURE)
+# The CMUcam5's image and field of view (its datasheet), and the mount on the Burger. The
+# detector states its own: the model is the hardware it is tested against, not a copy of
+# what it assumes (token_mission's test_pixy_detector_on_model checks the two agree).
+IMAGE_WIDTH = 320
+IMAGE_HEIGHT = 200
+FOV_ACROSS = math.radians(75.0)
+FOV_ALONG = math.radians(47.0)
+PIXY_FORWARD = 0.09   # m ahead of base_footprint, centre of the view
+PIXY_HEIGHT = 0.045   # m above the floor
+RED_SIGNATURE = 1     # the signature the tokens' red is taught as
 
 EMPTY_MESSAGE_PROBABILITY = 1.0 / 3.0
 

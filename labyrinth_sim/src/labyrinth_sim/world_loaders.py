@@ -59,7 +59,7 @@ import yaml
 from labyrinth_sim.generator import generate_labyrinth
 from labyrinth_sim.world import TOKEN_SIZE, Token, World, WorldError
 from map_files.map_io import MapError, corner_of_centred_origin, load_map
-from token_detector.token_registry import TokenFileError, read_tokens
+from map_files.token_file import TokenFileError, read_tokens
 
 DEFAULT_WALL_THICKNESS = 0.05
 FLOOR_TILE_TOP = 0.005

@@ -8,13 +8,14 @@ import pytest
 from grid_navigation.planar import compose, inverse
 from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
 from map_files.map_io import OccupancyMap
+from map_files.token_file import Token
 from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,
                                        MoveTowardsToken, RevisitSighting, SlamCostmap, StepOntoToken,
                                        TokenPass, mapping_behaviours, open_point_near, search_behaviours)
 from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
-from token_detector.token_registry import Token, TokenRegistry
+from token_detector.token_registry import TokenRegistry
 from token_detector.wall_following import FindWall, WallFollower, WallFollowingParams
 
 

@@ -5,13 +5,14 @@ import os
 
 import pytest
 
+from map_files.token_file import read_tokens
 from token_detector.in_process_goals import InProcessGoals
 from token_detector.mission import (DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE, SEARCHING,
                                     TOKEN_KNOWN, TOKEN_REGISTERED, TokenMission, load_params)
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.pixy_detector import PixycamDetector
 from token_detector.raspicam_detector import RaspicamDetector
-from token_detector.token_registry import TokenRegistry, read_tokens
+from token_detector.token_registry import TokenRegistry
 from token_detector.wall_following import WallFollowingParams
 
 

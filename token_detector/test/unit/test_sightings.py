@@ -4,9 +4,9 @@ import math
 
 import pytest
 
+from map_files.token_file import Token
 from token_detector.percepts import Detection, Percepts
 from token_detector.sightings import Sightings
-from token_detector.token_registry import Token
 
 
 def detection(x, y):

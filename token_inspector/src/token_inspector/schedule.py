@@ -25,7 +25,7 @@ import os
 
 import numpy as np
 
-from token_detector.token_registry import TokenFileError, read_tokens
+from map_files.token_file import TokenFileError, read_tokens
 from token_inspector import tour
 
 STRATEGIES = ("shortest_tour", "nearest")

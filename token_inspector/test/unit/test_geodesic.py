@@ -8,7 +8,7 @@ import pytest
 from grid_navigation.costmap import costmap_from_occupancy
 from grid_navigation.global_planner import make_plan
 from map_files.map_io import load_map
-from token_detector.token_registry import Token, read_tokens
+from map_files.token_file import Token, read_tokens
 from token_inspector.geodesic import GeodesicMap, TokenDistances
 
 MAPS = os.path.join(os.path.dirname(__file__), "..", "..", "..", "maps", "lab")

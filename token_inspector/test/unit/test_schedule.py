@@ -7,7 +7,7 @@ import os
 import pytest
 
 from map_files.map_io import load_map
-from token_detector.token_registry import Token, TokenFileError, read_tokens, write_tokens
+from map_files.token_file import Token, TokenFileError, read_tokens, write_tokens
 from token_inspector.geodesic import GeodesicMap, TokenDistances
 from token_inspector.schedule import ScheduleError, Scheduler, handout_order, load_tokens
 

@@ -19,7 +19,7 @@ from labyrinth_sim.world import WorldError
 from labyrinth_sim.world_loaders import resolve_world
 from map_files.atomic_file import write_atomically
 from map_files.map_io import MapError, load_map
-from token_detector.token_registry import TokenFileError, read_tokens
+from map_files.token_file import TokenFileError, read_tokens
 from token_mission import sim_runs
 from token_mission.evaluation import (Point, lost_walls, path_length, run_metrics, score_tokens, split_at_jumps,
                                       stopped_by_itself)

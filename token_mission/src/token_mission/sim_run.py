@@ -24,7 +24,7 @@ import rospkg
 
 from labyrinth_sim.world_loaders import resolve_world
 from map_files.map_io import MapError
-from token_detector.token_registry import TokenFileError
+from map_files.token_file import TokenFileError
 from token_mission import sim_runs
 from token_mission.recording import RecordingError, read_recording, write_recording
 from token_mission.report import MAP_FILE, TOKEN_FILE, make_report

@@ -4,9 +4,10 @@ import math
 from behaviour_loop import MissionLoop
 from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world_map import world_occupancy_map
+from map_files.token_file import Token, read_tokens
 from token_detector.in_process_goals import InProcessGoals
 from token_detector.mission import DONE, FINISHED, ROUNDTRIP_COMPLETE, TokenMission
-from token_detector.token_registry import Token, TokenRegistry, read_tokens
+from token_detector.token_registry import TokenRegistry
 
 
 def test_small_world_mission_finds_every_token_once_and_precisely(tmp_path):

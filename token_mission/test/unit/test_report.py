@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from map_files.map_io import OCCUPIED, UNKNOWN, OccupancyMap, save_map
-from token_detector.token_registry import Token, write_tokens
+from map_files.token_file import Token, write_tokens
 from token_mission.recording import Run, read_recording, write_recording
 from token_mission.report import ReportError, make_report
 from token_mission.report_drawing import (FOUND_COLOUR, PHASE_COLOURS, TOUR_COLOUR, TRUE_COLOUR, WALL_GREY,
