@@ -2,7 +2,7 @@
 <package format="3">
   <name>map_files</name>
   <version>0.1.0</version>
-  <description>Occupancy maps in the map_server format (YAML + PGM) as a plain-Python library: reading, writing (atomically), and converting to and from nav_msgs/OccupancyGrid. token_detector saves its map with it; the real map_server serves it in phase 2.</description>
+  <description>The mission's files as a plain-Python library: occupancy maps in the map_server format (YAML + PGM) and the token file (JSON), read with clear errors and written atomically, and maps converted to and from nav_msgs/OccupancyGrid. token_detector saves both with it; the real map_server serves the map in phase 2.</description>
   <maintainer email="tokens@example.org">Token mission team</maintainer>
   <license>MIT</license>
 
