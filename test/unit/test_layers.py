@@ -33,7 +33,8 @@ TEST_TAGS = RUN_TAGS + ("test_depend",)
 
 
 def packages():
-    return sorted(name for name in os.listdir(ROOT) if os.path.isfile(os.path.join(ROOT, name, "package.xml")))
+    return sorted(name for name in os.listdir(ROOT)
+                  if os.path.isfile(os.path.join(ROOT, name, "package.xml")))
 
 
 def declared(package, tags):

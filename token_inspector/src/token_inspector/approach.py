@@ -1,0 +1,81 @@
+"""Onto one token: move_base with wall-following recoveries, then the wall follower alone.
+
+The inspector's drive to a token as plain Python. Each control step,
+``step`` reads the MoveBaseRunner's decision and the visit check and
+returns the orders the node carries out, in order:
+
+- ``(VISITED, evidence)``: the robot stands on the token (stop, end the goal);
+- ``(RELOCALIZE,)``: the scans stopped fitting the map, localize again and
+  ``restart``;
+- ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action;
+- ``(COMMAND, linear, angular)``: cmd_vel from the wall follower;
+- ``(WARN, text)``, ``(DEBUG, text)``: log lines.
+"""
+
+from token_inspector import runners
+
+VISITED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, WARN, DEBUG = (
+    "visited", "relocalize", "send_goal", "end_goal", "command", "warn", "debug")
+
+
+class TokenApproach(object):
+    """Drives to token ``name`` at ``goal`` through ``target`` (its approach point).
+
+    move_base_runner: a runners.MoveBaseRunner; wall_runner: a runners.WallFollowerRunner.
+    """
+
+    def __init__(self, move_base_runner, wall_runner):
+        self.move_base_runner = move_base_runner
+        self.wall_runner = wall_runner
+        self.name = self.goal = self.target = None
+        self.backup = False     # the wall follower drives from now on
+        self.last = None        # the runner's previous decision
+
+    def start(self, name, goal, target):
+        self.name, self.goal, self.target = name, goal, target
+        self.restart()
+
+    def restart(self):
+        """Begin again with move_base (after localizing again)."""
+        self.move_base_runner.start(self.target)
+        self.backup, self.last = False, None
+
+    def step(self, now, on_token, lost, percepts):
+        """The orders of this control step.
+
+        on_token(): (how, stamp) when the robot stands on the token, else
+        None; asked after the runner's step, so that a REACHED from feedback
+        finds that feedback's pose already stored. lost: the lost check's
+        verdict. percepts(): the wall follower's Percepts.
+        """
+        runner = self.move_base_runner
+        action = runner.step(now)
+        evidence = on_token()
+        if evidence is not None:
+            runner.visited()
+            return [(END_GOAL,), (VISITED, evidence)]
+        if lost:
+            return [(END_GOAL,), (RELOCALIZE,)]
+        if self.backup:
+            return [(COMMAND,) + tuple(self.wall_runner.step(percepts()))]
+        orders = [] if action == self.last else [(DEBUG, "token %d: %s" % (self.name, action))]
+        if action == runners.SEND_GOAL:
+            orders.append((SEND_GOAL, self.target))
+        elif action == runners.RECOVER:
+            if self.last != runners.RECOVER:
+                why = "made no progress" if runner.stalled else "failed"
+                orders += [(WARN, "move_base %s on token %d (%d in a row); wall following for a while"
+                            % (why, self.name, runner.failures)), (END_GOAL,)]
+                self.wall_runner.start(self.goal)
+            orders.append((COMMAND,) + tuple(self.wall_runner.step(percepts())))
+        elif action == runners.REACHED:
+            # move_base is done but neither pose shows the robot on the token.
+            runner.fail(now)
+            orders += [(END_GOAL,), (WARN, "move_base stopped short of token %d" % self.name)]
+        elif action == runners.GAVE_UP:
+            orders += [(WARN, "move_base failed %d times in a row on token %d; wall follower runner "
+                              "from now on" % (runner.failures, self.name)), (END_GOAL,)]
+            self.wall_runner.start(self.goal)
+            self.backup = True
+        self.last = action
+        return orders

@@ -1,0 +1,82 @@
+"""TokenApproach: the orders of each control step on the way onto a token."""
+import math
+
+from token_detector.percepts import Percepts, WallPoint
+from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, RELOCALIZE, SEND_GOAL, VISITED, WARN,
+                                      TokenApproach)
+from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
+
+GOAL, TARGET = (2.0, 1.0), (2.0, 0.9)
+
+
+def beside_a_wall():
+    return Percepts(sectors={"left": 0.3, "front_left": 0.3 / math.sin(math.radians(60)), "front": math.inf},
+                    left_wall=WallPoint(0.3, math.pi / 2), pose=(0.0, 0.0, 0.0))
+
+
+def started(max_failures=3, recovery_time=12.0):
+    approach = TokenApproach(MoveBaseRunner(max_failures=max_failures, recovery_time=recovery_time),
+                             WallFollowerRunner())
+    approach.start(4, GOAL, TARGET)
+    return approach
+
+
+def step(approach, now, on_token=None, lost=False):
+    return approach.step(now, lambda: on_token, lost, beside_a_wall)
+
+
+def kinds(orders):
+    return [order[0] for order in orders if order[0] != DEBUG]
+
+
+def test_the_goal_goes_to_move_base_once_then_it_drives():
+    approach = started()
+    assert (SEND_GOAL, TARGET) in step(approach, 0.0)
+    approach.move_base_runner.sent()
+    assert kinds(step(approach, 0.1)) == []          # move_base drives: nothing to do
+
+
+def test_standing_on_the_token_ends_the_goal_and_reports_the_visit():
+    approach = started()
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    assert step(approach, 0.1, on_token=("pixy", 0.05)) == [(END_GOAL,), (VISITED, ("pixy", 0.05))]
+
+
+def test_a_lost_localization_ends_the_goal_and_asks_to_localize_again():
+    approach = started()
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    assert step(approach, 0.1, lost=True) == [(END_GOAL,), (RELOCALIZE,)]
+    approach.restart()
+    assert (SEND_GOAL, TARGET) in step(approach, 0.2)
+
+
+def test_a_failure_hands_over_to_the_wall_follower_for_the_recovery_time_then_move_base_again():
+    approach = started(recovery_time=12.0)
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    approach.move_base_runner.on_result(False, 1.0)
+    assert kinds(step(approach, 1.1)) == [WARN, END_GOAL, COMMAND]
+    assert kinds(step(approach, 1.2)) == [COMMAND]      # warned once
+    assert (SEND_GOAL, TARGET) in step(approach, 13.5)
+
+
+def test_after_max_failures_the_wall_follower_drives_alone():
+    approach = started(max_failures=1)
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    approach.move_base_runner.on_result(False, 1.0)
+    orders = step(approach, 1.1)
+    assert kinds(orders) == [WARN, END_GOAL] and "wall follower runner from now on" in orders[1][1]
+    for now in (1.2, 30.0, 60.0):
+        assert kinds(step(approach, now)) == [COMMAND]
+
+
+def test_move_base_done_short_of_the_token_is_a_failure():
+    approach = started()
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    approach.move_base_runner.on_result(True, 1.0)      # move_base says reached, the check says no
+    orders = step(approach, 1.1)
+    assert kinds(orders) == [END_GOAL, WARN] and approach.move_base_runner.failures == 1
