@@ -11,8 +11,10 @@
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <exec_depend>grid_navigation</exec_depend>
+  <exec_depend>map_files</exec_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <test_depend>python3-pytest</test_depend>

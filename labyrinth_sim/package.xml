@@ -7,6 +7,7 @@
   <license>MIT</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>current_pos</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>grid_navigation</exec_depend>
   <exec_depend>map_files</exec_depend>

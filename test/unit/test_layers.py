@@ -22,6 +22,8 @@ LAYERS = {
     "labyrinth_sim": 3,
     "token_mission": 4,
 }
+# Libraries that run anywhere Python and numpy do: no ROS import.
+ROS_FREE = ("grid_navigation", "map_files")
 # Python modules that come from a rosdep key of another name.
 SYSTEM_MODULES = {
     "numpy": "python3-numpy", "scipy": "python3-scipy", "cv2": "python3-opencv",
@@ -110,3 +112,11 @@ def test_every_workspace_package_and_python_module_used_is_declared(package):
                       for path, used, is_test in uses(package)
                       if used != package and used not in (test if is_test else run)})
     assert missing == []
+
+
+@pytest.mark.parametrize("package", ROS_FREE)
+def test_the_plain_libraries_import_nothing_of_ros(package):
+    ros = sorted({"%s imports %s" % (os.path.relpath(path, ROOT), used)
+                  for path, used, is_test in uses(package)
+                  if not is_test and used in ROS_PACKAGES and used not in LAYERS})
+    assert ros == []

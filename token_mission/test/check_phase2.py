@@ -25,7 +25,7 @@ from geometry_msgs.msg import PointStamped, Pose2D, PoseStamped
 from rosgraph_msgs.msg import Log
 
 import roslaunch
-from grid_navigation.planar import yaw_from_quaternion
+from current_pos.conversions import planar_from_pose
 from labyrinth_sim.world_loaders import load_world
 from map_files.token_file import read_tokens
 from token_mission import sim_runs
@@ -33,11 +33,6 @@ from token_mission import sim_runs
 TIME_LIMIT = 400.0          # sim s for the whole phase
 RESTART_AFTER = 2           # visited tokens before the scheduler is killed
 POSITION_TOLERANCE = 0.05   # m, localized estimate vs truth
-
-
-def planar(pose):
-    q = pose.orientation
-    return (pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
 
 
 class Phase2(unittest.TestCase):
@@ -78,7 +73,7 @@ class Phase2(unittest.TestCase):
         print("start seed %d: pose (%.3f, %.3f, %.3f)" % ((self.seed,) + start))
         record = sim_runs.RunRecord()
         rospy.Subscriber("/sim/true_pose", PoseStamped,
-                         lambda m: record.add_truth(m.header.stamp.to_sec(), planar(m.pose)))
+                         lambda m: record.add_truth(m.header.stamp.to_sec(), planar_from_pose(m.pose)))
         rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and record.add_log(
             m.header.stamp.to_sec(), m.msg), queue_size=100)
         errors = []

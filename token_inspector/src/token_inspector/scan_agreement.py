@@ -39,8 +39,8 @@ class ScanAgreement(object):
 
     @classmethod
     def from_map(cls, grid, tolerance=0.05):
-        """From a map_io.OccupancyMap (map_msgs.occupancy_map_from_msg of a map message), read
-        as amcl reads it: the scan is scored where amcl's estimate puts it."""
+        """From a map_io.OccupancyMap (of a map message: current_pos.conversions), read as
+        amcl reads it: the scan is scored where amcl's estimate puts it."""
         return cls(occupied_cells(grid.data), grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution),
                    tolerance)
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from nav_msgs.msg import OccupancyGrid
 
-from map_files.map_msgs import occupancy_map_from_msg
+from current_pos.conversions import occupancy_map_from_msg
 from token_inspector.scan_agreement import ScanAgreement
 
 RESOLUTION = 0.05

@@ -6,7 +6,7 @@ import pytest
 import rospy
 
 from map_files.map_io import OccupancyMap, load_map
-from map_files.map_msgs import msg_from_occupancy_map, occupancy_map_from_msg
+from current_pos.conversions import msg_from_occupancy_map, occupancy_map_from_msg
 
 LAB_MAP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "maps", "lab",
                        "5token_full", "saved-map.yaml")
