@@ -25,6 +25,19 @@ def step(approach, now, on_token=None, lost=False):
     return approach.step(now, lambda: on_token, lost, beside_a_wall)
 
 
+def driving(approach):
+    """The approach once move_base has its goal (sent at t = 0)."""
+    step(approach, 0.0)
+    approach.move_base_runner.sent()
+    return approach
+
+
+def failed(approach):
+    """The approach once move_base failed its first goal at t = 1."""
+    driving(approach).move_base_runner.on_result(False, 1.0)
+    return approach
+
+
 def kinds(orders):
     return [order[0] for order in orders if order[0] != DEBUG]
 
@@ -37,36 +50,26 @@ def test_the_goal_goes_to_move_base_once_then_it_drives():
 
 
 def test_standing_on_the_token_ends_the_goal_and_reports_the_visit():
-    approach = started()
-    step(approach, 0.0)
-    approach.move_base_runner.sent()
+    approach = driving(started())
     assert step(approach, 0.1, on_token=("pixy", 0.05)) == [(END_GOAL,), (VISITED, ("pixy", 0.05))]
 
 
 def test_a_lost_localization_ends_the_goal_and_asks_to_localize_again():
-    approach = started()
-    step(approach, 0.0)
-    approach.move_base_runner.sent()
+    approach = driving(started())
     assert step(approach, 0.1, lost=True) == [(END_GOAL,), (RELOCALIZE,)]
     approach.restart()
     assert (SEND_GOAL, TARGET) in step(approach, 0.2)
 
 
 def test_a_failure_hands_over_to_the_wall_follower_for_the_recovery_time_then_move_base_again():
-    approach = started(recovery_time=12.0)
-    step(approach, 0.0)
-    approach.move_base_runner.sent()
-    approach.move_base_runner.on_result(False, 1.0)
+    approach = failed(started(recovery_time=12.0))
     assert kinds(step(approach, 1.1)) == [WARN, END_GOAL, COMMAND]
     assert kinds(step(approach, 1.2)) == [COMMAND]      # warned once
     assert (SEND_GOAL, TARGET) in step(approach, 13.5)
 
 
 def test_after_max_failures_the_wall_follower_drives_alone():
-    approach = started(max_failures=1)
-    step(approach, 0.0)
-    approach.move_base_runner.sent()
-    approach.move_base_runner.on_result(False, 1.0)
+    approach = failed(started(max_failures=1))
     orders = step(approach, 1.1)
     assert kinds(orders) == [WARN, END_GOAL] and "wall follower runner from now on" in orders[1][1]
     for now in (1.2, 30.0, 60.0):
@@ -74,9 +77,7 @@ def test_after_max_failures_the_wall_follower_drives_alone():
 
 
 def test_move_base_done_short_of_the_token_is_a_failure():
-    approach = started()
-    step(approach, 0.0)
-    approach.move_base_runner.sent()
+    approach = driving(started())
     approach.move_base_runner.on_result(True, 1.0)      # move_base says reached, the check says no
     orders = step(approach, 1.1)
     assert kinds(orders) == [END_GOAL, WARN] and approach.move_base_runner.failures == 1
