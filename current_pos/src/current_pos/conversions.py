@@ -1,4 +1,4 @@
-"""ROS messages to and from the plain values the algorithms take: planar poses and maps.
+"""ROS messages to and from the plain values the algorithms take: planar poses, maps, markers.
 
 Every node converts here, so that the quaternions, the row order of a map
 (row 0 at the origin, as in map_io.OccupancyMap) and its origin's yaw are
@@ -7,6 +7,7 @@ handled once. A planar pose is (x, y, yaw).
 import numpy as np
 from geometry_msgs.msg import PoseStamped, Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid
+from visualization_msgs.msg import Marker
 
 from grid_navigation.planar import quaternion_from_yaw, yaw_from_quaternion
 from map_files.map_io import OccupancyMap
@@ -36,6 +37,17 @@ def pose_stamped(pose, frame_id, stamp):
     msg = PoseStamped()
     msg.header.frame_id, msg.header.stamp = frame_id, stamp
     fill_pose(msg.pose, pose)
+    return msg
+
+
+def marker(namespace, marker_id, marker_type, pose, scale, rgba, frame_id, stamp, z=0.0):
+    """visualization_msgs/Marker (ADD) of marker_type at the planar pose, z up."""
+    msg = Marker(ns=namespace, id=int(marker_id), type=marker_type, action=Marker.ADD)
+    msg.header.frame_id, msg.header.stamp = frame_id, stamp
+    fill_pose(msg.pose, pose)
+    msg.pose.position.z = z
+    msg.scale.x, msg.scale.y, msg.scale.z = scale
+    msg.color.r, msg.color.g, msg.color.b, msg.color.a = rgba
     return msg
 
 
