@@ -25,13 +25,12 @@ import math
 import numpy as np
 from scipy import ndimage
 
-# map_server's occupied_thresh (0.65), in OccupancyGrid percent.
-OCCUPIED_PERCENT = 65
+from grid_navigation.costmap import OCCUPIED_THRESHOLD
 
 
 def occupied_cells(data):
     """Bool grid of the cells a map_server map calls occupied, from OccupancyGrid values."""
-    return np.asarray(data) >= OCCUPIED_PERCENT
+    return np.asarray(data) >= OCCUPIED_THRESHOLD
 
 
 class LikelihoodField(object):

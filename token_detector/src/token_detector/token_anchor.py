@@ -21,6 +21,7 @@ from collections import namedtuple
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
+from grid_navigation.likelihood_field import occupied_cells
 from grid_navigation.planar import compose, inverse
 from map_files.map_io import corner_of_centred_origin
 
@@ -28,7 +29,6 @@ Anchor = namedtuple("Anchor", "pose points")
 Anchor.__doc__ = """Capture scan: map pose (x, y, yaw) the scan was placed with, and its
 returns ((N, 2) array) in that pose's frame."""
 
-OCCUPIED = 65               # map_server's occupied_thresh of 0.65, in message units
 SIGMA_HIT = 0.05            # m; a return this far from a wall counts ~0.6 as much
 Z_HIT, Z_RAND = 0.95, 0.05  # a return on no wall (a person, a stale wall) costs little
 PRIOR_SIGMA = 0.15          # m and rad-at-1-m; among equal matches the smallest correction wins
@@ -60,7 +60,7 @@ class WallDistance(object):
     """
 
     def __init__(self, grid):
-        occupied = grid.data >= OCCUPIED
+        occupied = occupied_cells(grid.data)
         self.resolution = grid.resolution
         self.map_to_grid = inverse(corner_of_centred_origin(grid.origin, grid.resolution))
         if occupied.any():
