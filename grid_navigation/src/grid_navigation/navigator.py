@@ -1,4 +1,4 @@
-"""Goal state machine of the move_base stand-in, without ROS.
+"""Goal state machine of a move_base-like navigator, without ROS (phase 1's in-process search driver).
 
 A goal goes through
 

@@ -368,8 +368,8 @@ class RevisitSighting(object):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
     The pending sighting (token_detector.sightings) nearest along the
-    corridors of the SLAM map becomes the goal of goals, a GoalClient: the
-    move_base stand-in's navigator in this node (InProcessGoals, the default)
+    corridors of the SLAM map becomes the goal of goals, a GoalClient:
+    grid_navigation's navigator in this node (InProcessGoals, the default)
     or the move_base action (MoveBaseGoals). Nearest in a straight line would
     not do: on the lab world the token closest to the start that way is 12 m
     round by the corridors. On the way the camera sees the token again and

@@ -1,6 +1,6 @@
 """RevisitSighting's GoalClient that drives in this node: grid_navigation's Navigator.
 
-The move_base stand-in's planner and local controller run in the detector's
+grid_navigation's planner and local controller run in the detector's
 control loop, on the SLAM map, and ``drive`` returns their command. It is
 the default driver of phase 1's search: with the real move_base beside
 gmapping (MoveBaseGoals) the lab search took 1247 s of sim time, or ran out
