@@ -108,7 +108,8 @@ def params_of(path, args):
 def test_our_navigation_parameters_lie_over_turtlebot3s():
     slam = params_of('token_detector/launch/custom_slam.launch', ['open_rviz:=false'])
     assert slam['/turtlebot3_slam_gmapping/delta'] == 0.02                 # the seed's, TurtleBot3: 0.05
-    assert slam['/turtlebot3_slam_gmapping/particles'] == 100              # TurtleBot3's own
+    assert slam['/turtlebot3_slam_gmapping/particles'] == 30               # gmapping's, TurtleBot3: 100
+    assert slam['/turtlebot3_slam_gmapping/temporalUpdate'] == 0.5         # TurtleBot3's own
     nav = params_of('token_inspector/launch/custom_navigation.launch', ['open_rviz:=false'])
     assert nav['/amcl/odom_model_type'] == 'diff-corrected'                # TurtleBot3: diff
     assert nav['/amcl/laser_sigma_hit'] == 0.1                             # TurtleBot3: 0.2
