@@ -83,31 +83,19 @@ def traversable_cells(costmap, start_cell, escape_radius):
 
 
 def astar(costmap, start_cell, goal_cell, open_cells, cost_factor):
-    """Cells from start to goal (inclusive) of the cheapest path, or None.
-
-    The search runs on the bounding box of the open cells only: gmapping's
-    map is 20 m square at 2 cm with some 6 % of it open in the lab, and
-    converting the whole grid to lists took 10 s of a 20 s plan there.
-    """
-    rows, cols = np.flatnonzero(open_cells.any(axis=1)), np.flatnonzero(open_cells.any(axis=0))
-    if not len(rows):
-        return None
-    row0, col0 = int(rows[0]), int(cols[0])
-    window = (slice(row0, int(rows[-1]) + 1), slice(col0, int(cols[-1]) + 1))
-    height, width = open_cells[window].shape
-    start_row, start_col = start_cell[0] - row0, start_cell[1] - col0
-    goal_row, goal_col = goal_cell[0] - row0, goal_cell[1] - col0
-    if not (0 <= goal_row < height and 0 <= goal_col < width):
-        return None
-    passable = open_cells[window].ravel().tolist()
-    costs = np.minimum(costmap.costs[window], MAX_NON_LETHAL).astype(float)
+    """Cells from start to goal (inclusive) of the cheapest path, or None."""
+    height, width = costmap.shape
+    passable = open_cells.ravel().tolist()
+    # At once, not cell by cell: for gmapping's map that loop took half of each plan.
+    costs = np.minimum(costmap.costs, MAX_NON_LETHAL).astype(float)
     weight = (1.0 + cost_factor * costs / MAX_NON_LETHAL).ravel().tolist()
-    start = start_row * width + start_col
-    goal = goal_row * width + goal_col
+    start = start_cell[0] * width + start_cell[1]
+    goal = goal_cell[0] * width + goal_cell[1]
+    goal_row, goal_col = goal_cell
     g = {start: 0.0}
     parent = {start: None}
     closed = set()
-    frontier = [(octile(start_row - goal_row, start_col - goal_col), start)]
+    frontier = [(octile(start_cell[0] - goal_row, start_cell[1] - goal_col), start)]
     while frontier:
         _, index = heapq.heappop(frontier)
         if index == goal:
@@ -135,8 +123,7 @@ def astar(costmap, start_cell, goal_cell, open_cells, cost_factor):
     cells = []
     index = goal
     while index is not None:
-        row, col = divmod(index, width)
-        cells.append((row + row0, col + col0))
+        cells.append(divmod(index, width))
         index = parent[index]
     return cells[::-1]
 
