@@ -3,7 +3,8 @@
 The free configuration space is every point at least the robot's radius from
 a solid region: of the map the planner sees (``costmap_free_space``: the
 cells not closer than the inscribed radius), or of a simulator world for the
-benchmarks (labyrinth_sim.world_map.world_free_space). Distances are Dijkstra's on a fine grid whose moves are all steps
+benchmarks (labyrinth_sim.world_map.world_free_space). Distances are
+Dijkstra's on a fine grid whose moves are all steps
 (dr, dc) with |dr|, |dc| <= 3 and gcd 1: 32 directions, no two more than
 18.4 deg apart, so a straight line is overestimated by at most
 1 / cos(9.2 deg) - 1 = 1.3 %, far less than the 8 % of an 8-connected grid.

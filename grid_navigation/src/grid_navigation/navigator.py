@@ -34,8 +34,8 @@ import numpy as np
 
 from grid_navigation import costmap as costmap_module
 from grid_navigation import global_planner
-from grid_navigation.global_planner import PlanningError, make_plan
 from grid_navigation.dynamic_window import ARRIVED, BLOCKED, DynamicWindowController
+from grid_navigation.global_planner import PlanningError, make_plan
 from grid_navigation.recovery import BackOffRecovery, RotateRecovery
 
 IDLE = "idle"

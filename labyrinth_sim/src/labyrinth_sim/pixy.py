@@ -80,6 +80,7 @@ class PixyModel(object):
         self.forward = float(forward)
         self.half_across = height * math.tan(FOV_ACROSS / 2.0)
         self.half_along = height * math.tan(FOV_ALONG / 2.0)
+        self.reach = math.hypot(self.half_along, self.half_across)   # view centre to a corner
         self.empty_probability = float(empty_probability)
         self.jitter_px = float(jitter_px)
 
@@ -109,12 +110,11 @@ class PixyModel(object):
         x, y, yaw = pose
         centre_x = x + math.cos(yaw) * self.forward
         centre_y = y + math.sin(yaw) * self.forward
-        reach = math.hypot(self.half_along, self.half_across)
         blocks = []
         for token in tokens:
             half = token.size / 2.0
             # Clipping every token's square at the Pixy's 50 Hz was the simulator's largest cost.
-            if math.hypot(token.x - centre_x, token.y - centre_y) > reach + half * math.sqrt(2.0):
+            if math.hypot(token.x - centre_x, token.y - centre_y) > self.reach + half * math.sqrt(2.0):
                 continue
             corners = self.to_image(pose, rectangle_corners(
                 token.x, token.y, half, half, token.yaw))

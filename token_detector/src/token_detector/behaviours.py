@@ -23,9 +23,9 @@ import math
 
 import numpy as np
 
-from grid_navigation.planar import compose, inverse
 from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
 from grid_navigation.geodesic import costmap_free_space, distance_at, geodesic_distances
+from grid_navigation.planar import compose, inverse
 
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.progress import ProgressWatch

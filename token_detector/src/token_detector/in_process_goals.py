@@ -35,9 +35,9 @@ import math
 
 import numpy as np
 
-from grid_navigation.planar import compose
 from grid_navigation.costmap import LETHAL
 from grid_navigation.navigator import ACTIVE, SUCCEEDED, Navigator
+from grid_navigation.planar import compose
 
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED
 from token_detector.percepts import BASE_SCAN

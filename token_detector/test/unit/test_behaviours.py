@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from grid_navigation.planar import compose, inverse
 from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
+from grid_navigation.planar import compose, inverse
 from map_files.map_io import OccupancyMap
 from map_files.token_file import Token
 from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,

@@ -4,8 +4,8 @@ import math
 
 import numpy as np
 
-from grid_navigation.planar import compose
 from grid_navigation.costmap import costmap_from_occupancy
+from grid_navigation.planar import compose
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, RevisitSighting
 from token_detector.in_process_goals import BLIND_RANGE, InProcessGoals, blind_zone_walls
 from token_detector.percepts import BASE_SCAN, Percepts

@@ -20,9 +20,9 @@ import math
 import numpy as np
 from scipy import ndimage
 
+from current_pos.conversions import occupancy_map_from_msg
 from grid_navigation.costmap import costmap_from_occupancy, obstacle_cells
 from grid_navigation.geodesic import costmap_free_space, geodesic_distances
-from current_pos.conversions import occupancy_map_from_msg
 
 # Farthest a point may be moved to reach free space (m): a robot localized
 # against a wall or a token near one, but not a point deep inside a wall.

@@ -43,8 +43,8 @@ import math
 
 import numpy as np
 
-from grid_navigation.planar import normalize_angle
 from grid_navigation.dynamic_window import DynamicWindowController, footprint_clearance
+from grid_navigation.planar import normalize_angle
 from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.behaviours import Arbiter

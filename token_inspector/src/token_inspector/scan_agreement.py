@@ -18,8 +18,8 @@ so that a wall 30 cm off counts as a miss.
 
 import numpy as np
 
-from map_files.map_io import corner_of_centred_origin
 from grid_navigation.likelihood_field import LikelihoodField, occupied_cells, usable_beams
+from map_files.map_io import corner_of_centred_origin
 
 
 class ScanAgreement(object):

@@ -23,12 +23,12 @@ import re
 import numpy as np
 from scipy.spatial import cKDTree
 
+from grid_navigation.likelihood_field import LikelihoodField, occupied_cells
 from grid_navigation.planar import compose, inverse, normalize_angle
-from map_files.map_io import OccupancyMap, corner_of_centred_origin, load_map
 from labyrinth_sim.lidar import RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.world import Token
-from grid_navigation.likelihood_field import LikelihoodField, occupied_cells
+from map_files.map_io import OccupancyMap, corner_of_centred_origin, load_map
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_inspector import tour
 from token_inspector.geodesic import GeodesicMap, TokenDistances

@@ -3,11 +3,11 @@ import math
 
 import numpy as np
 
-from grid_navigation.planar import normalize_angle
-from token_mission import navigator_loop
 from grid_navigation.navigator import SUCCEEDED, Navigator
+from grid_navigation.planar import normalize_angle
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
+from token_mission import navigator_loop
 
 from test_global_planner_on_worlds import random_goals
 
