@@ -3,6 +3,7 @@
 
     bench_gate.py DIR_OR_FILES... [--min-agreement 0.9] [--tolerance 0.05]
                   [--confirm-distance 2.0] [--confirm-path 3.0] [--confirm-turn 1.5]
+                  [--max-misfit-time 20.0]
 
 For every recording it pairs each amcl_pose with the scan of the same stamp,
 scores the scan against the map at the estimate (token_inspector.scan_agreement)
@@ -11,7 +12,9 @@ gate would pass and how far the passing estimate lies from the truth, and over
 all of amcl's sure estimates the agreement by true error (within 5 cm, 5-20 cm,
 farther), so that a gate can be chosen without rerunning the simulator, and how
 far from the truth amcl's estimates stay after the gate has passed (median and
-90th percentile: the visit checks rely on them). The
+90th percentile: the visit checks rely on them), and when the gate would first
+call the cloud stuck (sure with no scan fitting) and how far amcl was from the
+truth then: a stuck call on a right cloud throws a localization away. The
 replay does not spread the particles again: a run counts from the first global
 localization to its end.
 """
@@ -48,12 +51,13 @@ def replay(record, args, agreements_by_band):
     grid = load_map(record["map"])
     agreement = ScanAgreement.from_map(grid, args.tolerance)
     gate = LocalizationGate(min_agreement=args.min_agreement, confirm_distance=args.confirm_distance,
-                            confirm_path=args.confirm_path, confirm_turn=args.confirm_turn)
+                            confirm_path=args.confirm_path, confirm_turn=args.confirm_turn,
+                            max_misfit_time=args.max_misfit_time)
     gate.start(record["started"] + SPREAD_AFTER)
     scans = {round(scan[0], 3): scan for scan in record["scan"]}
     truth = record["truth"]
     stamps = [t for t, _ in truth]
-    passed, after = None, []
+    passed, stuck, after = None, None, []
     for row in record["amcl_pose"]:
         x, y, yaw = truth_at(truth, stamps, row[0])
         error = math.hypot(row[1] - x, row[2] - y)
@@ -74,7 +78,9 @@ def replay(record, args, agreements_by_band):
                     agreements_by_band[band].append(share)
         if gate.update(estimate, share):
             passed = (estimate.stamp - record["started"], error, abs(normalize_angle(row[3] - yaw)))
-    return passed, after
+        if stuck is None and gate.stuck:
+            stuck = (estimate.stamp - record["started"], error)
+    return passed, stuck, after
 
 
 def main():
@@ -85,6 +91,7 @@ def main():
     parser.add_argument("--confirm-distance", type=float, default=2.0)
     parser.add_argument("--confirm-path", type=float, default=3.0)
     parser.add_argument("--confirm-turn", type=float, default=1.5, help="rad")
+    parser.add_argument("--max-misfit-time", type=float, default=20.0, help="s")
     args = parser.parse_args()
     files = []
     for path in args.recordings:
@@ -94,17 +101,19 @@ def main():
     for path in files:
         with open(path) as f:
             record = json.load(f)
-        result, after = replay(record, args, bands)
+        result, stuck, after = replay(record, args, bands)
         name = os.path.splitext(os.path.basename(path))[0]
+        stuck_text = ("stuck after %.1f s, %.1f cm from the truth" % (stuck[0], 100.0 * stuck[1])
+                      if stuck else "never stuck")
         if result is None:
-            print("%-40s never passes" % name)
+            print("%-40s never passes; %s" % (name, stuck_text))
             continue
         passed += 1
         good += result[1] < LOCALIZED_WITHIN
-        print("%-40s passes after %6.1f s, %5.1f cm and %.3f rad from the truth; then amcl %s" % (
+        print("%-40s passes after %6.1f s, %5.1f cm and %.3f rad from the truth; then amcl %s; %s" % (
             name, result[0], 100.0 * result[1], result[2],
             "median %.1f cm, p90 %.1f cm" % (100 * np.median(after), 100 * np.percentile(after, 90))
-            if after else "-"))
+            if after else "-", stuck_text))
     print("passed %d of %d, %d within %.0f cm" % (passed, len(files), good, 100 * LOCALIZED_WITHIN))
     for (low, high), shares in zip(BANDS, bands):
         if shares:

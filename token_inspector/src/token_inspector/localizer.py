@@ -36,6 +36,14 @@ once all of these hold:
   1.36 m and 90 degrees off); a corner or a wall end is what tells
   corridors apart. confirm_distance and confirm_turn 0 give the seed's gate.
 
+A cloud that is sure on a look-alike place stays sure: amcl's recovery is
+off (as TurtleBot3 runs it), and nothing in the scans pulls it away. Once
+amcl has been sure for ``max_misfit_time`` seconds without a single scan
+fitting the map, the gate calls the cloud ``stuck`` and the caller spreads
+it again (measured on phase 1's gmapping map of the lab world: amcl was
+sure 3 s after the spread, 62-86 % of its beams on walls, and stayed there
+for the 120 s until the next spread; twice in one phase 2).
+
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
 """
@@ -62,6 +70,13 @@ PATH_STEP = 0.1
 
 Estimate = namedtuple("Estimate", "stamp x y yaw var_x var_y var_yaw")
 Estimate.__doc__ = """One amcl_pose: stamp (s), pose in the map frame, variances of x, y (m^2), yaw (rad^2)."""
+
+
+def describe(estimate):
+    """The estimate for the log: its pose, its stamp (its scan's) and its variances."""
+    return ("(%.3f, %.3f, %.3f) at t=%.3f s (variances x %.4f, y %.4f, yaw %.4f)"
+            % (estimate.x, estimate.y, estimate.yaw, estimate.stamp, estimate.var_x, estimate.var_y,
+               estimate.var_yaw))
 
 
 def estimate_from_covariance(stamp, pose, covariance):
@@ -111,10 +126,15 @@ class LocalizationGate(object):
     confirm_distance, confirm_path: m the estimate must come in a straight
     line, or along its way, while confirming.
     confirm_turn: rad the heading must also have turned on that way.
+    max_misfit_time: s of sure estimates with no scan fitting before the cloud is
+    stuck (0: never).
+    relocalize_time: s after start() before a try that has not passed is given up
+    (0: never).
     """
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
-                 min_agreement=0.9, confirm_distance=2.0, confirm_path=3.0, confirm_turn=1.5):
+                 min_agreement=0.9, confirm_distance=2.0, confirm_path=3.0, confirm_turn=1.5,
+                 max_misfit_time=20.0, relocalize_time=120.0):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
@@ -124,21 +144,46 @@ class LocalizationGate(object):
         if min(confirm_distance, confirm_path, confirm_turn) < 0.0:
             raise ValueError("confirm distances and turn must not be negative, got %r, %r and %r"
                              % (confirm_distance, confirm_path, confirm_turn))
+        if min(max_misfit_time, relocalize_time) < 0.0:
+            raise ValueError("max_misfit_time and relocalize_time must not be negative, got %r and %r"
+                             % (max_misfit_time, relocalize_time))
         self.min_time = float(min_time)
         self.max_var = (float(max_var_x), float(max_var_y), float(max_var_yaw))
         self.min_agreement = float(min_agreement)
         self.confirm_distance = float(confirm_distance)
         self.confirm_path = float(confirm_path)
         self.confirm_turn = float(confirm_turn)
+        self.max_misfit_time = float(max_misfit_time)
+        self.relocalize_time = float(relocalize_time)
         self.started = None
         self.confirming = None  # the Stretch being confirmed
         self.localized = None   # the Estimate that passed the gate
+        self.misfit = None      # (first, latest) stamp of sure estimates since a scan last fitted
 
     def start(self, now):
         """Global localization was triggered at time now (s): forget any earlier result."""
         self.started = float(now)
         self.confirming = None
         self.localized = None
+        self.misfit = None
+
+    @property
+    def stuck(self):
+        """Has amcl been sure for max_misfit_time with no scan fitting the map?"""
+        return (self.max_misfit_time > 0.0 and self.misfit is not None
+                and self.misfit[1] - self.misfit[0] >= self.max_misfit_time)
+
+    def respread_reason(self, now):
+        """Why the particles must be spread again at time now (s); None while this try goes on."""
+        if self.localized is not None or self.started is None:
+            return None
+        if self.stuck:
+            return ("amcl has been sure for %.0f s and no scan fitted the map there: a look-alike place"
+                    % self.max_misfit_time)
+        if 0.0 < self.relocalize_time < now - self.started:
+            # A cloud that never settles where the scans fit, sure or not.
+            return "not localized %.0f s after global localization" % self.relocalize_time
+        return None
 
     def confident(self, estimate):
         """Are all three variances of estimate below their thresholds?"""
@@ -164,7 +209,11 @@ class LocalizationGate(object):
             return False
         if not self.fits(agreement):
             self.confirming = None
+            if agreement is not None and self.confident(estimate):
+                first = estimate.stamp if self.misfit is None else self.misfit[0]
+                self.misfit = (first, estimate.stamp)
             return False
+        self.misfit = None
         stretch = self.confirming
         if stretch is not None and math.hypot(estimate.x - stretch.latest.x,
                                               estimate.y - stretch.latest.y) > MAX_STEP:
@@ -216,6 +265,11 @@ class LostCheck(object):
     @property
     def median(self):
         return median(self.shares) if self.shares else None
+
+    def describe(self):
+        """Why the robot is lost, for the log."""
+        return ("median %.0f%% of the beams on the map's walls over the last %d estimates"
+                % (100.0 * (self.median or 0.0), self.window))
 
 
 class WallLocalizer(object):

@@ -5,7 +5,7 @@ import pytest
 
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.wall_following import WallFollowingParams
-from token_inspector.localizer import (Estimate, LocalizationGate, LostCheck, WallLocalizer,
+from token_inspector.localizer import (LocalizationGate, LostCheck, WallLocalizer,
                                        estimate_from_covariance)
 
 
@@ -90,6 +90,10 @@ def test_bad_parameters_are_rejected():
         LocalizationGate(min_agreement=1.5)
     with pytest.raises(ValueError):
         LocalizationGate(confirm_distance=-0.1)
+    with pytest.raises(ValueError):
+        LocalizationGate(max_misfit_time=-1.0)
+    with pytest.raises(ValueError):
+        LocalizationGate(relocalize_time=-1.0)
 
 
 def test_estimate_must_come_the_confirm_distance_with_each_scan_fitting():
@@ -115,6 +119,66 @@ def test_a_scan_off_the_map_or_a_jump_starts_the_confirming_stretch_anew(x, agre
     for stamp, xi in enumerate((restart, restart + 0.4, restart + 0.8), start=5):
         assert not gate.update(estimate(stamp, x=xi), 0.97)
     assert gate.update(estimate(8.0, x=restart + 1.0), 0.97)
+
+
+def test_a_cloud_sure_where_no_scan_fits_is_stuck_after_the_misfit_time():
+    gate = straight_gate(max_misfit_time=10.0)
+    gate.start(0.0)
+    gate.update(estimate(1.0), 0.7)
+    gate.update(estimate(6.0, var=0.05), 0.6)    # unsure for a moment: the misfit goes on
+    gate.update(estimate(10.9), 0.8)
+    assert not gate.stuck
+    gate.update(estimate(11.0), 0.8)
+    assert gate.stuck
+    gate.start(12.0)                              # spread again: a new cloud
+    assert not gate.stuck
+
+
+@pytest.mark.parametrize("agreement", [0.95, None])
+def test_one_fitting_scan_or_none_measured_keeps_a_cloud_from_being_stuck(agreement):
+    gate = straight_gate(max_misfit_time=10.0)
+    gate.start(0.0)
+    gate.update(estimate(1.0), 0.7)
+    gate.update(estimate(5.0), agreement)
+    gate.update(estimate(11.0), 0.7)
+    assert gate.stuck is (agreement is None)
+    gate.update(estimate(12.0), 0.95)
+    gate.update(estimate(21.0), 0.7)
+    assert not gate.stuck
+
+
+def test_unsure_misfits_and_a_zero_misfit_time_never_make_a_cloud_stuck():
+    unsure = straight_gate(max_misfit_time=10.0)
+    never = straight_gate(max_misfit_time=0.0)
+    for gate in (unsure, never):
+        gate.start(0.0)
+    for stamp in range(1, 30):
+        unsure.update(estimate(stamp, var=0.05), 0.5)
+        never.update(estimate(stamp), 0.5)
+    assert not unsure.stuck and not never.stuck
+
+
+def test_the_particles_are_spread_again_when_stuck_or_after_the_relocalize_time():
+    stuck = straight_gate(max_misfit_time=10.0, relocalize_time=120.0)
+    slow = straight_gate(max_misfit_time=10.0, relocalize_time=120.0)
+    patient = straight_gate(max_misfit_time=0.0, relocalize_time=0.0)
+    assert stuck.respread_reason(500.0) is None           # not started: nothing to give up
+    for gate in (stuck, slow, patient):
+        gate.start(100.0)
+    stuck.update(estimate(101.0), 0.7)
+    stuck.update(estimate(111.0), 0.7)
+    assert "look-alike" in stuck.respread_reason(111.0)
+    slow.update(estimate(150.0, var=0.05), 0.7)            # never sure, never fitting
+    assert slow.respread_reason(220.0) is None
+    assert "120 s" in slow.respread_reason(220.5)
+    assert patient.respread_reason(1e6) is None
+
+
+def test_a_localized_gate_never_asks_for_a_respread():
+    gate = straight_gate(confirm_distance=0.0, confirm_path=0.0, relocalize_time=1.0)
+    gate.start(0.0)
+    assert gate.update(estimate(0.5), 0.95)
+    assert gate.respread_reason(100.0) is None
 
 
 def test_amcl_unsure_for_a_moment_ends_no_stretch():
