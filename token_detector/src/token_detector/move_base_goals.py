@@ -1,14 +1,13 @@
-"""RevisitSighting's GoalClient over the move_base action (ROS I/O only)."""
+"""RevisitSighting's GoalClient over the move_base action, and the goal message both phases send (ROS I/O only)."""
 
 import logging
 
 import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from grid_navigation.planar import quaternion_from_yaw
+from current_pos.conversions import fill_pose
 from token_detector.behaviours import GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, SlamCostmap
 
 WAITING = (GoalStatus.PENDING, GoalStatus.ACTIVE)
@@ -29,6 +28,14 @@ class ActionlibSendRaceFilter(logging.Filter):
 
     def filter(self, record):
         return record.getMessage() != self.MESSAGE
+
+
+def move_base_goal(pose, frame_id, stamp):
+    """move_base_msgs/MoveBaseGoal to the planar pose (x, y, yaw) in frame_id."""
+    goal = MoveBaseGoal()
+    goal.target_pose.header.frame_id, goal.target_pose.header.stamp = frame_id, stamp
+    fill_pose(goal.target_pose.pose, pose)
+    return goal
 
 
 class MoveBaseGoals(object):
@@ -55,13 +62,7 @@ class MoveBaseGoals(object):
         return self.connected
 
     def send(self, pose, percepts):
-        x, y, yaw = pose
-        goal = MoveBaseGoal()
-        goal.target_pose.header.frame_id = self.frame_id
-        goal.target_pose.header.stamp = rospy.Time.now()
-        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = x, y
-        goal.target_pose.pose.orientation = Quaternion(*quaternion_from_yaw(yaw))
-        self.client.send_goal(goal)
+        self.client.send_goal(move_base_goal(pose, self.frame_id, rospy.Time.now()))
         self.sent = True
 
     def drive(self, percepts):

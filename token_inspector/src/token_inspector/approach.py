@@ -18,6 +18,30 @@ VISITED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, WARN, DEBUG = (
     "visited", "relocalize", "send_goal", "end_goal", "command", "warn", "debug")
 
 
+def approach_target(free_space, goal):
+    """(target, note): move_base's target for the token at goal (x, y), and what to log about it.
+
+    free_space: the map's geodesic.GeodesicMap, None without a usable map.
+    The target is the token itself, or the nearest point the robot's centre
+    can reach when the token lies closer to a wall than the robot's radius
+    (move_base rejects a goal there, though the robot stands on the token
+    from a few cm away). note is None when the target is the token as it is
+    expected to be; otherwise it says why the target differs, or why the
+    token goes to move_base as it is (a warning then: move_base will likely
+    fail it).
+    """
+    if free_space is None:
+        return goal, None
+    try:
+        point = free_space.approach_point(*goal)
+    except ValueError as error:
+        return goal, "%s; sending it to move_base as it is" % error
+    if point == goal:
+        return goal, None
+    return point, ("lies closer to a wall than the robot's radius; move_base goes to (%.2f, %.2f) beside it"
+                   % point)
+
+
 class TokenApproach(object):
     """Drives to token ``name`` at ``goal`` through ``target`` (its approach point).
 

@@ -24,6 +24,7 @@ most ``max_pose_age`` from it.
 import math
 
 from token_detector.pixy_detector import PIXY_FORWARD
+from token_detector.pose_history import PoseHistory
 
 TOKEN_HALF_SIZE = 0.05   # m, half the side of a 10 x 10 cm token
 PIXY_MATCH = 0.10        # m, Pixy view centre to token centre for "this token"
@@ -94,3 +95,33 @@ class VisitCheck(object):
 
     def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         return self.reason(pose, token_xy, pixy_on_token, pose_age) is not None
+
+
+class Evidence(object):
+    """What a visit is judged on, as the node's callbacks bring it in.
+
+    Each pose source (the inspector's: pose_tf and move_base's feedback)
+    keeps its newest (pose, stamp) for the base check, and every pose goes
+    into one PoseHistory for the Pixy's sightings; sighting is the stamp of
+    the latest Pixy message that saw a token.
+    """
+
+    def __init__(self, sources):
+        self.history = PoseHistory()
+        self.latest = dict((source, (None, None)) for source in sources)
+        self.sighting = None
+
+    def add_pose(self, source, stamp, pose):
+        self.latest[source] = (pose, float(stamp))
+        self.history.add(stamp, pose)
+
+    def forget(self, source):
+        """source's newest pose tells nothing any more (a new move_base goal: no feedback yet)."""
+        self.latest[source] = (None, None)
+
+    def pose(self, source):
+        return self.latest[source][0]
+
+    def judge(self, check, token_xy, now):
+        """check.judge (a VisitCheck) on this evidence: (how, stamp) or None."""
+        return check.judge(token_xy, now, self.sighting, self.history, list(self.latest.values()))

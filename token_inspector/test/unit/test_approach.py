@@ -3,7 +3,7 @@ import math
 
 from token_detector.percepts import Percepts, WallPoint
 from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, RELOCALIZE, SEND_GOAL, VISITED, WARN,
-                                      TokenApproach)
+                                      TokenApproach, approach_target)
 from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
 
 GOAL, TARGET = (2.0, 1.0), (2.0, 0.9)
@@ -81,3 +81,24 @@ def test_move_base_done_short_of_the_token_is_a_failure():
     approach.move_base_runner.on_result(True, 1.0)      # move_base says reached, the check says no
     orders = step(approach, 1.1)
     assert kinds(orders) == [END_GOAL, WARN] and approach.move_base_runner.failures == 1
+
+
+class FreeSpace(object):
+    """A GeodesicMap's approach_point: free to the right of x = 1, nothing within reach left of x = 0."""
+
+    def approach_point(self, x, y):
+        if x < 0.0:
+            raise ValueError("(%.2f, %.2f) has no free space within 0.25 m" % (x, y))
+        return (x, y) if x >= 1.0 else (1.025, y)
+
+
+def test_the_target_is_the_token_unless_it_lies_too_close_to_a_wall():
+    assert approach_target(None, (0.5, 2.0)) == ((0.5, 2.0), None)
+    assert approach_target(FreeSpace(), (1.5, 2.0)) == ((1.5, 2.0), None)
+    target, note = approach_target(FreeSpace(), (0.95, 2.0))
+    assert target == (1.025, 2.0) and "(1.02, 2.00) beside it" in note
+
+
+def test_a_token_the_robot_cannot_get_near_goes_to_move_base_as_it_is_with_the_reason():
+    target, note = approach_target(FreeSpace(), (-0.5, 2.0))
+    assert target == (-0.5, 2.0) and "no free space" in note and "as it is" in note

@@ -2,7 +2,7 @@
 import math
 
 from token_detector.pose_history import PoseHistory
-from token_inspector.visit import VisitCheck, base_on_token, pixy_point
+from token_inspector.visit import Evidence, VisitCheck, base_on_token, pixy_point
 
 
 def test_pixy_point_is_ahead_of_the_base():
@@ -66,3 +66,18 @@ def test_a_sighting_is_judged_with_the_pose_of_its_time():
     history.add(17.18, (0.80, 0.02, math.atan2(0.065, 0.05)))
     assert check.judge(goal, 17.25, 17.18, history, []) == ("pixy", 17.18)
     assert check.judge(goal, 17.5, 17.18, history, []) is None
+
+
+def test_evidence_judges_with_each_sources_newest_pose_and_forgets_a_source():
+    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2)
+    evidence = Evidence(("pose_tf", "feedback"))
+    goal = (1.0, 1.0)
+    evidence.add_pose("pose_tf", 5.0, (0.5, 1.0, 0.0))
+    evidence.add_pose("feedback", 5.1, (1.01, 1.0, 0.0))
+    assert evidence.judge(check, goal, 5.15) == ("base", 5.1)
+    evidence.forget("feedback")
+    assert evidence.pose("feedback") is None
+    assert evidence.judge(check, goal, 5.15) is None
+    # The Pixy's sighting is judged with the pose of its time, whichever source gave it.
+    evidence.sighting = 5.1
+    assert evidence.judge(check, (1.1, 1.0), 5.15) == ("pixy", 5.1)

@@ -47,6 +47,37 @@ class Run(object):
         self.found_tokens = list(found_tokens)
         self.tour = list(tour)
 
+    def add_pose(self, t, pose, period):
+        """The true pose (x, y, yaw) at sim time t, kept at most every period s."""
+        if self.start is None:
+            self.start = tuple(pose)
+        # Subsampled: the path length stays exact on straight runs and the file small.
+        if not self.trajectory or t - self.trajectory[-1][0] >= period:
+            self.trajectory.append([t] + list(pose))
+        self.end_time = max(self.end_time, t)
+
+    def add_phase(self, topic, t, phase):
+        """A phase message on topic at time t; a repeated phase is no change."""
+        changes = self.phases.setdefault(topic, [])
+        if not changes or changes[-1][1] != phase:
+            changes.append([t, phase])
+
+    def set_found(self, tokens, now):
+        """The detector's tokens now, [(name, x, y)]; each keeps the time it was first seen."""
+        first_seen = dict((token["name"], token["t"]) for token in self.found_tokens)
+        self.found_tokens = [{"name": name, "x": x, "y": y, "t": first_seen.get(name, now)}
+                             for name, x, y in tokens]
+
+    def progress(self, touring):
+        """(phase, 'visited' or 'found', how many, of how many true tokens) for a progress line.
+
+        Phase 1 counts the tokens it found, phase 2 (touring) the ones it visited.
+        """
+        events = self.phase_events()
+        done = self.tour if touring else self.found_tokens
+        return (events[-1][1] if events else "waiting", "visited" if touring else "found", len(done),
+                len(self.true_tokens))
+
     def phase_events(self):
         """Every topic's phase changes merged into one (time, phase) list in time order."""
         events = [(t, phase) for changes in self.phases.values() for t, phase in changes]

@@ -1,0 +1,162 @@
+"""The token_detector node's ROS I/O that is not a decision: its inputs, its outputs, its files.
+
+The node wires these to token_detector.mission.TokenMission, which decides.
+"""
+import os
+import sys
+import tempfile
+
+import rospy
+from geometry_msgs.msg import Twist, Vector3
+from nav_msgs.msg import OccupancyGrid
+from rospy.numpy_msg import numpy_msg
+from sensor_msgs.msg import CompressedImage, LaserScan
+from std_msgs.msg import String
+from visualization_msgs.msg import Marker, MarkerArray
+
+from current_pos.conversions import marker, occupancy_map_from_msg
+from current_pos.msg import PoseTF
+from grid_navigation.planar import compose
+from map_files.map_io import MapError, save_map
+from pixy_msgs.msg import PixyData
+from token_detector.percepts import percepts_from_scan
+from token_detector.pixy_detector import block_offset, blocks_of
+from token_detector.pose_history import PoseHistory
+
+STALE_CAMERA = 0.5  # s; older detections no longer describe what is ahead
+TOKEN_NAMESPACE = 'token'   # marker namespace of the registered tokens (mission_recorder reads it)
+
+
+def fatal(message, *args):
+    rospy.logfatal('token_detector: ' + message, *args)
+    sys.exit(1)
+
+
+def writable_directory(path):
+    """path, created if needed, once a file could be written there; else the node stops with the reason."""
+    try:
+        if not os.path.isdir(path):
+            os.makedirs(path)
+        with tempfile.NamedTemporaryFile(dir=path):
+            pass
+    except (IOError, OSError) as error:
+        fatal('cannot write to the output directory %s: %s', path, error)
+    return path
+
+
+class Senses(object):
+    """The node's inputs: ``scan``, ``pose_tf``, the Raspberry Pi camera, the Pixy and the SLAM ``map``.
+
+    camera: a RaspicamDetector; pixy: a PixycamDetector (fed every message:
+    its debounce needs the empty ones too).
+    """
+
+    def __init__(self, camera, pixy):
+        self.camera, self.pixy = camera, pixy
+        self.scan = self.map_pose = self.map_msg = self.map = None
+        self.poses = PoseHistory()
+        self.pixy_points = []
+        self.detections, self.detections_stamp = [], rospy.Time(0)
+        rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
+        rospy.Subscriber('pose_tf', PoseTF, self.on_pose, queue_size=1)
+        rospy.Subscriber('raspicam_node/image/compressed', CompressedImage, self.on_image, queue_size=1,
+                         buff_size=2 ** 20)
+        rospy.Subscriber('my_pixy/block_data', PixyData, self.on_pixy, queue_size=50)
+        # gmapping sends its whole 1000 x 1000 map every update: numpy_msg reads the cells as one
+        # array, where the tuple of a plain message took 57 ms to read and convert.
+        rospy.Subscriber('map', numpy_msg(OccupancyGrid), self.on_map, queue_size=1)
+
+    def on_scan(self, msg):
+        self.scan = msg
+
+    def on_pose(self, msg):
+        self.map_pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
+        self.poses.add(msg.header.stamp.to_sec(), self.map_pose)
+
+    def on_map(self, msg):
+        self.map_msg = msg
+        self.map = None     # converted when the control loop needs it
+
+    def on_image(self, msg):
+        detections = self.camera.detect_jpeg(bytes(msg.data))
+        if detections is None:
+            rospy.logwarn_throttle(5.0, 'token_detector: skipping a corrupt camera frame (%d bytes)', len(msg.data))
+            return
+        self.detections, self.detections_stamp = detections, msg.header.stamp
+
+    def on_pixy(self, msg):
+        self.pixy.update(blocks_of(msg))
+        last = self.pixy.last_block
+        # Placed where the robot was when the Pixy saw it (the driver stamps every message with blocks).
+        pose = self.poses.at(msg.header.stamp.to_sec()) if last is not None else None
+        if pose is not None:
+            x, y = block_offset(last)
+            self.pixy_points.append(compose(pose, (x, y, 0.0))[:2])
+
+    def current_map(self):
+        """The latest SLAM map as an OccupancyMap, converted once per message; None before the first."""
+        if self.map is None and self.map_msg is not None:
+            self.map = occupancy_map_from_msg(self.map_msg)
+        return self.map
+
+    def percepts(self):
+        """Percepts of the latest scan, the camera's fresh detections and the Pixy's points since the last call."""
+        now = rospy.Time.now()
+        fresh = (now - self.detections_stamp).to_sec() < STALE_CAMERA
+        scan = self.scan
+        # Where the robot was when the scan was taken, as move_base looks it up in tf; the pose at
+        # the callback was up to 11.5 cm and 0.36 rad off at 4x, which put walls that far off.
+        scan_pose = self.poses.at(scan.header.stamp.to_sec())
+        pixy_points, self.pixy_points = self.pixy_points, []
+        return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                                  scan.range_max, pose=self.map_pose, detections=self.detections if fresh else [],
+                                  on_token=self.pixy.on_token, pixy_points=pixy_points, scan_pose=scan_pose,
+                                  map=self.current_map(), time=now.to_sec())
+
+
+class Outputs(object):
+    """``cmd_vel``, the node's ``~phase`` and its ``~tokens`` in rviz, and the saved map."""
+
+    def __init__(self, output_dir, map_name):
+        self.map_base = os.path.join(output_dir, map_name)
+        self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
+        self.marker_pub = rospy.Publisher('~tokens', MarkerArray, queue_size=1, latch=True)
+        # The mission's phase (mapping, searching, done), for progress displays and recorders.
+        self.phase_pub = rospy.Publisher('~phase', String, queue_size=1, latch=True)
+
+    def command(self, linear, angular):
+        self.cmd_pub.publish(Twist(linear=Vector3(x=linear), angular=Vector3(z=angular)))
+
+    def stop(self):
+        self.cmd_pub.publish(Twist())
+
+    def phase(self, name):
+        self.phase_pub.publish(String(name))
+
+    def tokens(self, tokens, sightings):
+        """Registered tokens (red, numbered) and camera sightings still to visit (yellow)."""
+        markers = MarkerArray(markers=[Marker(action=Marker.DELETEALL)])
+        now = rospy.Time.now()
+        for index, sighting in enumerate(sightings):
+            markers.markers.append(marker('sighting', index, Marker.SPHERE, (sighting.x, sighting.y, 0.0),
+                                          (0.06, 0.06, 0.06), (1.0, 0.85, 0.0, 0.8), 'map', now))
+        for token in tokens:
+            markers.markers.append(marker(TOKEN_NAMESPACE, token.name, Marker.CYLINDER, (token.x, token.y, 0.0),
+                                          (0.10, 0.10, 0.01), (1.0, 0.0, 0.0, 0.9), 'map', now))
+            label = marker('label', token.name, Marker.TEXT_VIEW_FACING, (token.x, token.y, 0.0),
+                           (0.0, 0.0, 0.12), (1.0, 1.0, 1.0, 1.0), 'map', now, z=0.15)
+            label.text = str(token.name)
+            markers.markers.append(label)
+        self.marker_pub.publish(markers)
+
+    def save_map(self, grid):
+        """Save grid (an OccupancyMap, or None before the first map) in map_server's format."""
+        if grid is None:
+            rospy.logerr('token_detector: no map received on %s yet, nothing saved', rospy.resolve_name('map'))
+            return
+        try:
+            path = save_map(self.map_base, grid)
+        except (MapError, IOError, OSError) as error:
+            rospy.logerr('token_detector: could not save the map: %s', error)
+            return
+        rospy.loginfo('token_detector: map saved to %s', path)

@@ -1,0 +1,297 @@
+"""The inspector's ROS I/O that is not a decision: inputs, services, the move_base action, tf, markers.
+
+The inspector node wires topics to the plain-Python modules of this
+package; what it says to other nodes goes through here, so that the node
+reads as the mission's steps.
+"""
+import functools
+
+import actionlib
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from current_pos.msg import PoseTF
+from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
+from move_base_msgs.msg import MoveBaseAction
+from nav_msgs.msg import OccupancyGrid
+from pixy_msgs.msg import PixyData
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
+from std_srvs.srv import Empty
+from token_inspector.srv import GimmeGoal
+from visualization_msgs.msg import Marker, MarkerArray
+
+from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
+from token_detector.move_base_goals import move_base_goal
+from token_detector.percepts import percepts_from_scan
+from token_detector.pixy_detector import blocks_of
+from token_inspector.estimate_judge import SCANS_KEPT, Scan
+from token_inspector.geodesic import GeodesicMap
+from token_inspector.localizer import estimate_from_covariance
+from token_inspector.scan_agreement import ScanAgreement
+
+NOTHING_FOUND = -1     # GimmeGoal id for "no token" (request) and "all found" (answer)
+SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
+LOG_PERIOD = 10.0      # s between repeated waiting messages
+CLEAR_WAIT = 5.0       # s to wait for move_base's clear_costmaps service
+FAREWELL = 1.0         # s the last messages get to leave before the node exits
+VISITED_NAMESPACE = "visited"   # marker namespace of the visited tokens (mission_recorder reads it)
+POSE_TF, FEEDBACK = "pose_tf", "feedback"   # the visit evidence's pose sources
+
+
+def scan_from_msg(msg):
+    """The estimate judge's Scan of a sensor_msgs/LaserScan."""
+    return Scan(msg.header.stamp.to_sec(), msg.header.frame_id, msg.ranges, msg.angle_min,
+                msg.angle_increment, msg.range_min, msg.range_max)
+
+
+class Senses(object):
+    """The inspector's inputs, handed to the modules that judge them.
+
+    ``scan`` and ``amcl_pose`` go to the estimate judge (every scan, not just
+    the latest: the gate checks amcl's estimate against the very scan amcl
+    used, and one dropped under load would leave that estimate unchecked);
+    ``pose_tf`` and the Pixy on ``my_pixy/block_data`` to the visit
+    evidence; each ``map`` becomes the judge's scan agreement and the free
+    space the approach points are taken from.
+    """
+
+    def __init__(self, judge, evidence, pixy, agreement_tolerance, robot_radius, snap_radius):
+        self.judge, self.evidence, self.pixy = judge, evidence, pixy
+        self.agreement_tolerance = agreement_tolerance
+        self.robot_radius, self.snap_radius = robot_radius, snap_radius
+        self.scan = None
+        self.free_space = None     # GeodesicMap of the latest map: where the robot's centre may go
+        rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=SCANS_KEPT)
+        rospy.Subscriber("amcl_pose", PoseWithCovarianceStamped, self.on_amcl_pose, queue_size=10)
+        rospy.Subscriber("pose_tf", PoseTF, self.on_pose, queue_size=1)
+        rospy.Subscriber("my_pixy/block_data", PixyData, self.on_pixy, queue_size=50)
+        rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
+
+    def wait_for_scan(self):
+        while self.scan is None and not rospy.is_shutdown():
+            rospy.loginfo_throttle(LOG_PERIOD, "inspector: waiting for %s" % rospy.resolve_name("scan"))
+            rospy.sleep(0.2)
+
+    def percepts(self):
+        """The wall follower's Percepts of the latest scan."""
+        scan = self.scan
+        return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                                  scan.range_max, pose=self.evidence.pose(POSE_TF))
+
+    def on_scan(self, msg):
+        self.scan = msg
+        self.log_verdict(self.judge.on_scan(scan_from_msg(msg)))
+
+    def on_amcl_pose(self, msg):
+        self.log_verdict(self.judge.on_estimate(estimate_from_covariance(
+            msg.header.stamp.to_sec(), planar_from_pose(msg.pose.pose), msg.pose.covariance)))
+
+    @staticmethod
+    def log_verdict(why):
+        if why is not None:
+            rospy.loginfo_throttle(LOG_PERIOD, "inspector: %s; driving on" % why)
+
+    def on_pose(self, msg):
+        pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
+        self.evidence.add_pose(POSE_TF, msg.header.stamp.to_sec(), pose)
+
+    def on_pixy(self, msg):
+        self.pixy.update(blocks_of(msg))
+        if self.pixy.last_block is not None:
+            self.evidence.sighting = msg.header.stamp.to_sec()
+
+    def on_map(self, msg):
+        try:
+            grid = occupancy_map_from_msg(msg)
+        except ValueError as error:
+            rospy.logerr("inspector: unreadable map: the gate cannot check amcl's estimate, so it "
+                         "cannot pass (~min_scan_agreement 0 turns that check off): %s", error)
+            return
+        self.judge.scan_agreement = ScanAgreement.from_map(grid, self.agreement_tolerance)
+        try:
+            self.free_space = GeodesicMap(grid.data, grid.resolution, grid.origin, self.robot_radius,
+                                          self.snap_radius)
+        except ValueError as error:
+            rospy.logwarn("inspector: map ignored, goals go to move_base as they are: %s", error)
+
+
+def call_when_available(name, service_class, before_try=lambda: None, **request):
+    """Call a service, waiting for it and retrying while it is missing or failing.
+
+    before_try() runs before each attempt (the inspector stops the robot there).
+    """
+    proxy = rospy.ServiceProxy(name, service_class)
+    while not rospy.is_shutdown():
+        before_try()
+        try:
+            proxy.wait_for_service(SERVICE_RETRY)
+            return proxy(**request)
+        except (rospy.ROSException, rospy.ServiceException) as error:
+            rospy.logwarn_throttle(LOG_PERIOD, "inspector: %s: %s; retrying" % (rospy.resolve_name(name), error))
+            rospy.sleep(SERVICE_RETRY)
+    raise rospy.ROSInterruptException("shutdown while waiting for %s" % name)
+
+
+def scheduled_tokens(before_try):
+    """The scheduler's tokens, (name, (x, y)) one at a time, until it answers that all are found.
+
+    Asking for the next reports the one before as found. A scheduler that
+    goes away mid-tour is waited for and asked again with the same report:
+    it keeps the found flags in its token file, so a restarted one resumes
+    without revisiting. before_try as in call_when_available.
+    """
+    found = NOTHING_FOUND
+    while True:
+        answer = call_when_available("give_goals_service", GimmeGoal, before_try, id_found=found)
+        if answer.id == NOTHING_FOUND:
+            return
+        yield answer.id, (answer.x, answer.y)
+        found = answer.id
+
+
+def clear_costmaps():
+    """Make move_base forget the obstacles its costmaps marked from scans before localization.
+
+    While amcl was wrong, its scans were laid into the global costmap at wrong places: walls
+    across open corridors, which no later scan clears because the robot never looks there
+    again (measured: on a gmapping map of the lab world, every plan to the first token
+    failed for 490 s, through all of move_base's recoveries, which clear only far from the
+    robot).
+    """
+    proxy = rospy.ServiceProxy("move_base/clear_costmaps", Empty)
+    try:
+        proxy.wait_for_service(CLEAR_WAIT)
+        proxy()
+    except (rospy.ROSException, rospy.ServiceException) as error:
+        rospy.logwarn("inspector: could not clear move_base's costmaps (%s): obstacles marked "
+                      "while amcl was lost stay until scans clear them", error)
+        return
+    rospy.loginfo("inspector: cleared move_base's costmaps of what was marked before localization")
+
+
+class SensorMounts(object):
+    """(x, y, yaw) of a sensor frame on the base, looked up once: the LiDAR does not move."""
+
+    def __init__(self, base_frame):
+        self.base_frame = base_frame
+        self.buffer = tf2_ros.Buffer()
+        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.mounts = {}
+
+    def __call__(self, frame):
+        """The mount of frame, None while tf does not know it yet."""
+        if frame not in self.mounts:
+            try:
+                transform = self.buffer.lookup_transform(self.base_frame, frame, rospy.Time(0))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                    tf2_ros.ExtrapolationException) as error:
+                rospy.logwarn_throttle(LOG_PERIOD, "inspector: no %s -> %s transform yet: %s"
+                                       % (self.base_frame, frame, error))
+                return None
+            self.mounts[frame] = planar_from_transform(transform)
+        return self.mounts[frame]
+
+
+class MoveBaseClient(object):
+    """Goals for the move_base action, its feedback and result handed to a runners.MoveBaseRunner.
+
+    Every goal gets a number: the callbacks of a goal that was ``retire``d
+    or replaced are stale and dropped, so that a cancelled goal's result
+    does not count as a failure of the next. lock guards the runner (the
+    node's control loop holds it while it steps the runner); each feedback
+    pose goes to the visit evidence (visit.Evidence) as source FEEDBACK,
+    which a new goal clears.
+    """
+
+    def __init__(self, runner, lock, evidence, frame_id="map"):
+        self.runner = runner
+        self.lock = lock
+        self.evidence = evidence
+        self.frame_id = frame_id
+        self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        self.seq = 0
+
+    def wait_for_server(self):
+        while not self.client.wait_for_server(rospy.Duration(SERVICE_RETRY)):
+            rospy.loginfo_throttle(LOG_PERIOD, "inspector: waiting for the move_base action server")
+
+    def send(self, target):
+        """Send a goal to the map (x, y) target."""
+        with self.lock:
+            self.seq += 1
+            seq = self.seq
+            self.evidence.forget(FEEDBACK)
+            self.runner.sent()
+        self.client.send_goal(move_base_goal((target[0], target[1], 0.0), self.frame_id, rospy.Time.now()),
+                              done_cb=functools.partial(self._on_done, seq),
+                              feedback_cb=functools.partial(self._on_feedback, seq))
+
+    def retire(self):
+        """The current goal's callbacks are stale from now on (the caller holds lock)."""
+        self.seq += 1
+
+    def cancel(self):
+        if self.client.simple_state != actionlib.SimpleGoalState.DONE:
+            self.client.cancel_goal()
+
+    def _on_feedback(self, seq, feedback):
+        pose = planar_from_pose(feedback.base_position.pose)
+        stamp = feedback.base_position.header.stamp.to_sec()
+        with self.lock:
+            if seq == self.seq:
+                self.evidence.add_pose(FEEDBACK, stamp, pose)
+                self.runner.on_feedback(pose, stamp)
+
+    def _on_done(self, seq, status, _result):
+        with self.lock:
+            if seq == self.seq:
+                self.runner.on_result(status == GoalStatus.SUCCEEDED, rospy.get_time())
+
+
+class Outputs(object):
+    """What the inspector says besides goals: ``cmd_vel``, its ``~phase``, its ``~tokens`` in rviz."""
+
+    def __init__(self, frame_id):
+        self.frame_id = frame_id
+        self.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
+        # The mission's phase (localizing, touring, done), for progress displays and recorders.
+        self.phase_pub = rospy.Publisher("~phase", String, queue_size=1, latch=True)
+        self.marker_pub = rospy.Publisher("~tokens", MarkerArray, queue_size=1, latch=True)
+
+    def command(self, linear, angular):
+        twist = Twist()
+        twist.linear.x, twist.angular.z = linear, angular
+        self.cmd_pub.publish(twist)
+
+    def stop(self):
+        self.cmd_pub.publish(Twist())
+
+    def phase(self, name):
+        self.phase_pub.publish(String(name))
+
+    def tokens(self, visited, goal=None):
+        """Visited tokens green (namespace visited, in visiting order), the goal red.
+
+        visited: [(name, (x, y))]; goal: (name, (x, y)) or None.
+        """
+        # Each message is the whole picture: the DELETEALL first clears an old goal.
+        markers = MarkerArray(markers=[Marker(action=Marker.DELETEALL)])
+        points = [(name, xy, (0.1, 0.8, 0.1), VISITED_NAMESPACE) for name, xy in visited]
+        if goal is not None:
+            points.append((goal[0], goal[1], (0.9, 0.1, 0.1), "goal"))
+        for name, (x, y), (r, g, b), namespace in points:
+            markers.markers.append(marker(namespace, name, Marker.CUBE, (x, y, 0.0), (0.10, 0.10, 0.01),
+                                          (r, g, b, 1.0), self.frame_id, rospy.Time.now()))
+        self.marker_pub.publish(markers)
+
+    def finished(self, exit_now):
+        """All tokens visited: stand still, say Finished; exit_now, or stay until Ctrl-C."""
+        self.stop()
+        self.phase("done")
+        rospy.loginfo("Finished")
+        print("Finished", flush=True)
+        if exit_now:
+            rospy.sleep(FAREWELL)   # publishing is asynchronous: "done" gets time to reach the subscribers
+        else:
+            rospy.spin()
