@@ -26,11 +26,10 @@ import os
 import rosbag
 import rospkg
 import rospy
-from sensor_msgs.msg import CompressedImage
 
 from labyrinth_sim.camera_model import IMAGE_HEIGHT, IMAGE_WIDTH, CameraModel
 from labyrinth_sim.pixy import PixyModel, rectangle_corners
-from labyrinth_sim.pixy_message import pixy_message
+from labyrinth_sim.sensor_messages import camera_message, pixy_message
 from labyrinth_sim.simulation import Simulation
 from labyrinth_sim.world_loaders import load_world
 
@@ -42,12 +41,6 @@ DURATION = 3.5     # s: the Pixy leaves the token at ~2.95 s, then the debounce 
 SPEED = 0.22       # m/s
 SEED = 7
 CORRUPT_AFTER = 1.0   # s: the truncated copy of the frame at this time follows it
-
-
-def camera_message(stamp, jpeg):
-    msg = CompressedImage(format="jpeg", data=jpeg)
-    msg.header.stamp, msg.header.frame_id = stamp, "raspicam"
-    return msg
 
 
 def robot_frame(pose, points):
