@@ -1,11 +1,9 @@
-"""Phase 1 behaviours and the subsumption arbiter that picks one per step.
+"""Phase 1 behaviours, in the two priority lists the arbiter runs.
 
-Each behaviour has ``applicable(percepts) -> bool`` and
-``act(percepts) -> (linear, angular)`` (RevisitSighting: None while move_base
-drives, and ``terminate()`` for when the arbiter leaves it). The arbiter runs
-the first applicable behaviour of its ordered list; the two lists (mapping
-round trip, token search) are spelled out in ``mapping_behaviours`` and
-``search_behaviours``.
+The lists (mapping round trip, token search) are spelled out in
+``mapping_behaviours`` and ``search_behaviours``; every behaviour has the
+lifecycle of token_detector.arbiter (observe, a guard without side effects,
+start, act, stop).
 
 Token positions come from the Pixy, not the camera: the Pixy sees a patch
 only ~4 cm long at a known place under the robot's front, so the track of
@@ -27,42 +25,12 @@ from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
 from grid_navigation.geodesic import costmap_free_space, distance_at, geodesic_distances
 from grid_navigation.planar import compose, inverse
 
+from token_detector.arbiter import Behaviour
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.progress import ProgressWatch
 from token_detector.token_anchor import Anchor
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
 from token_detector.wall_following import WallFollowingParams, clamp, left_wall_behaviours, limit_command
-
-
-class Arbiter(object):
-    """Runs the first applicable behaviour of an ordered list (highest priority first)."""
-
-    def __init__(self, behaviours):
-        self.behaviours = list(behaviours)
-        self.active = None
-
-    def step(self, percepts):
-        """The command of the first applicable behaviour; it is kept in ``active``.
-
-        (linear, angular), or None while the behaviour has move_base drive.
-        """
-        for behaviour in self.behaviours:
-            if behaviour.applicable(percepts):
-                self._switch_to(behaviour)
-                return behaviour.act(percepts)
-        self._switch_to(None)
-        return 0.0, 0.0
-
-    def stop(self):
-        """No behaviour drives any more."""
-        self._switch_to(None)
-
-    def _switch_to(self, behaviour):
-        # A behaviour that started something outside the node (a move_base goal) has a
-        # terminate() that stops it once another behaviour takes over.
-        if self.active is not None and self.active is not behaviour and hasattr(self.active, "terminate"):
-            self.active.terminate()
-        self.active = behaviour
 
 
 def pixy_view_point(pose, forward=PIXY_FORWARD):
@@ -106,7 +74,7 @@ class TokenPass(object):
         self.yaw = None
 
 
-class StepOntoToken(object):
+class StepOntoToken(Behaviour):
     """The Pixy sees a token not yet registered: drive slowly straight over it.
 
     Applicable while the (debounced) Pixy reports a token, or while a
@@ -122,8 +90,7 @@ class StepOntoToken(object):
     blocked the wall follower takes over and CaptureToken registers what
     was crossed when the view has moved on.
 
-    Every Pixy sighting counts, whoever drives (it is taken in
-    ``applicable``, which the arbiter asks first every step), and each
+    Every Pixy sighting counts, whoever drives (``observe``), and each
     comes placed where the robot was when the Pixy saw it
     (percepts.pixy_points): one sighting a control step, placed with the
     pose of the step, put the first and last sightings late whenever the
@@ -141,13 +108,17 @@ class StepOntoToken(object):
         self.pixy_forward = float(pixy_forward)
         self.min_free_ahead = float(min_free_ahead)
 
-    def applicable(self, percepts):
+    def observe(self, percepts):
         if percepts.pose is None:
-            return False
+            return
         for point in percepts.pixy_points:
             if not any_registered_token_within_distance(point, percepts.tokens,
                                                         self.duplicate_distance):
                 self.token_pass.observe(point, percepts.pose[2])
+
+    def applicable(self, percepts):
+        if percepts.pose is None:
+            return False
         if (percepts.sectors["front"] <= self.stop_distance
                 or percepts.free_ahead <= self.min_free_ahead):
             return False
@@ -161,7 +132,7 @@ class StepOntoToken(object):
         return self.speed, 0.0
 
 
-class CaptureToken(object):
+class CaptureToken(Behaviour):
     """The crossing is over: register the token (the registry writes the file).
 
     Applicable once per crossing: there are sightings, the Pixy no longer
@@ -190,7 +161,7 @@ class CaptureToken(object):
         return 0.0, 0.0
 
 
-class MoveTowardsToken(object):
+class MoveTowardsToken(Behaviour):
     """The camera sees a token not yet registered: drive to it.
 
     The target is the nearest such detection, kept in the map frame. Near
@@ -218,7 +189,7 @@ class MoveTowardsToken(object):
       percepts.free_ahead), so a robot whose way is blocked only turns;
     - a target it cannot get nearer to is given up: when the distance from
       the Pixy's view point to the target has not fallen by
-      ``min_progress`` below its best for ``give_up_steps`` steps in a row
+      ``min_progress`` below its best for ``give_up_steps`` of its steps in a row
       (control steps: 40 are 4 s at the node's 10 Hz), detections within
       the duplicate distance of it are ignored until the robot has driven
       ``give_up_distance`` further. The wall follower takes over meanwhile
@@ -292,22 +263,26 @@ class MoveTowardsToken(object):
             self._stalled += 1
         return self._stalled < self.give_up_steps
 
-    def applicable(self, percepts):
+    def observe(self, percepts):
         if percepts.pose is None:
             self._set_target(None)
-            return False
+            return
         self._drive(percepts.pose)
         seen = self._new_detection(percepts)
         if seen is not None:
             self._set_target(seen)
         elif self.target is not None and not self._still_ahead(percepts):
             self._set_target(None)
-        if self.target is not None and not self._making_progress(percepts):
-            self.given_up.append((self.target, self.odometer))
-            self._set_target(None)
-        return self.target is not None
+
+    def applicable(self, percepts):
+        return percepts.pose is not None and self.target is not None
 
     def act(self, percepts):
+        if not self._making_progress(percepts):
+            # Progress counts only while this behaviour drives; the next step's guard hands on.
+            self.given_up.append((self.target, self.odometer))
+            self._set_target(None)
+            return 0.0, 0.0
         x, y, _ = compose(inverse(percepts.pose), (self.target[0], self.target[1], 0.0))
         distance, bearing = math.hypot(x, y), math.atan2(y, x)
         linear = 0.1 * distance + 0.05
@@ -364,7 +339,7 @@ class SlamCostmap(object):
         return self._costmap
 
 
-class RevisitSighting(object):
+class RevisitSighting(Behaviour):
     """Beyond the seed: drive to where the camera saw a token not registered yet.
 
     The pending sighting (token_detector.sightings) nearest along the
@@ -374,8 +349,8 @@ class RevisitSighting(object):
     not do: on the lab world the token closest to the start that way is 12 m
     round by the corridors. On the way the camera sees the token again and
     MoveTowardsToken, higher in the list, takes over: the arbiter then
-    terminates this behaviour, which cancels the goal, and a later turn sends
-    it again. A goal that ends without a token registered there (arrived, or
+    stops this behaviour, which cancels the goal, and a later turn sends it
+    again. A goal that ends without a token registered there (arrived, or
     given up: no plan, stuck) is an attempt on the sighting; Sightings drops
     it after its max_attempts. So is a goal whose way left along the
     corridors has not shrunk by progress_distance (m) in progress_time (s)
@@ -407,16 +382,14 @@ class RevisitSighting(object):
         self._way_to = None
 
     def applicable(self, percepts):
-        if percepts.pose is None or percepts.map is None or not self.goals.available():
-            return False
-        pending = self.sightings.pending(percepts.tokens)
-        if self.target is not None and self.target not in pending:
-            self.target = None      # registered meanwhile
-        if self.target is None and pending:
-            self.target = self._nearest(pending, percepts)
-        return self.target is not None
+        return (percepts.pose is not None and percepts.map is not None and self.goals.available()
+                and bool(self.sightings.pending(percepts.tokens)))
 
     def act(self, percepts):
+        pending = self.sightings.pending(percepts.tokens)
+        if self.target not in pending:
+            # Kept while other behaviours drove, unless a token was registered there meanwhile.
+            self.target = self._nearest(pending, percepts)
         if self._sent is not self.target and not self._send(percepts):
             return self._give_up()
         command = self.goals.drive(percepts)
@@ -426,7 +399,7 @@ class RevisitSighting(object):
         if self.goals.state() == GOAL_ACTIVE:
             if not self.progress.stalled(percepts.time):
                 return command
-            self.terminate()
+            self.stop()
         return self._give_up()
 
     def _give_up(self):
@@ -450,7 +423,7 @@ class RevisitSighting(object):
         self.progress.reset()
         return True
 
-    def terminate(self):
+    def stop(self):
         """Another behaviour drives: a move_base must stop driving this goal."""
         if self._sent is not None:
             self.goals.cancel()

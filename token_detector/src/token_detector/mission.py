@@ -18,7 +18,8 @@ the node only has to publish, print and save:
 
 import yaml
 
-from token_detector.behaviours import Arbiter, CaptureToken, RevisitSighting, mapping_behaviours, search_behaviours
+from token_detector.arbiter import Arbiter
+from token_detector.behaviours import CaptureToken, RevisitSighting, mapping_behaviours, search_behaviours
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.wall_following import WallFollowingParams
@@ -104,15 +105,18 @@ class TokenMission(object):
             self.sightings.observe(percepts)
         if self.phase == MAPPING:
             command = self.mapping.step(percepts)
+            behaviour = type(self.mapping.active).__name__
             if self.monitor.done:
+                self.mapping.stop()
                 self.phase = SEARCHING
                 events.append(ROUNDTRIP_COMPLETE)
-            return MissionStep(command, type(self.mapping.active).__name__, events)
+            return MissionStep(command, behaviour, events)
         if self.phase == DONE:
             return MissionStep((0.0, 0.0), None, events)
         percepts.tokens = list(self.registry.tokens)
         before = len(self.registry)
         command = self.search.step(percepts)
+        behaviour = type(self.search.active).__name__
         if len(self.registry) > before:
             events.append(TOKEN_REGISTERED)
         elif isinstance(self.search.active, CaptureToken):
@@ -122,4 +126,4 @@ class TokenMission(object):
             self.phase = DONE
             events.append(FINISHED)
             command = (0.0, 0.0)
-        return MissionStep(command, type(self.search.active).__name__, events)
+        return MissionStep(command, behaviour, events)

@@ -17,11 +17,13 @@ The same law handles corners without special cases: a wall ahead pulls the
 nearest return towards the front (theta -> 0, turn right), a wall that ends
 leaves its end point abeam and then behind (theta > pi/2, turn left round it).
 
-All behaviours share the small interface the arbiter expects:
-``applicable(percepts) -> bool`` and ``act(percepts) -> (linear, angular)``.
+The behaviours here have guards and commands only (token_detector.arbiter's
+lifecycle, with nothing to observe, start or stop).
 """
 
 import math
+
+from token_detector.arbiter import Behaviour
 
 MAX_LINEAR = 0.22    # m/s, TurtleBot3 Burger
 MAX_ANGULAR = 2.84   # rad/s
@@ -119,7 +121,7 @@ def wall_in_reach(percepts, params):
     return wall is not None and wall.range <= params.detection_distance
 
 
-class TurnTowardsWall(object):
+class TurnTowardsWall(Behaviour):
     """The wall on the left ends: curve left round its end.
 
     Applicable when nothing is ahead or ahead-left but a wall is still in
@@ -142,7 +144,7 @@ class TurnTowardsWall(object):
         return limit_command(linear, linear / wall.range + self.params.steering(wall))
 
 
-class FollowWall(object):
+class FollowWall(Behaviour):
     """Keep the wall on the left at the preferred distance.
 
     Applicable whenever a wall is in reach on the left side (the front
@@ -166,7 +168,7 @@ class FollowWall(object):
         return limit_command(linear, angular)
 
 
-class FindWall(object):
+class FindWall(Behaviour):
     """No wall in reach: drive ahead on a slight left curve until one is.
 
     Always applicable, so it is the last behaviour of every list. Seed
@@ -191,7 +193,7 @@ class FindWall(object):
         return limit_command(linear, self.angular)
 
 
-class WallFollower(object):
+class WallFollower(Behaviour):
     """TurnTowardsWall, then FollowWall; reports wall contact to a RoundtripMonitor.
 
     monitor: an object with ``update(pose)`` (see roundtrip_monitor), or None

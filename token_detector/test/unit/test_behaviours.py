@@ -1,6 +1,7 @@
 """Token behaviours and the arbiter on hand-made percepts."""
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -9,7 +10,8 @@ from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
 from grid_navigation.planar import compose, inverse
 from map_files.map_io import OccupancyMap
 from map_files.token_file import Token
-from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, Arbiter, CaptureToken,
+from token_detector.arbiter import Arbiter, Behaviour
+from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, CaptureToken,
                                        MoveTowardsToken, RevisitSighting, SlamCostmap, StepOntoToken,
                                        TokenPass, mapping_behaviours, open_point_near, search_behaviours)
 from token_detector.percepts import Detection, Percepts, WallPoint
@@ -27,17 +29,34 @@ def registered(x, y, name=0):
     return Token(name, x, y, 0.0, False)
 
 
-class Fixed(object):
-    """A stand-in behaviour with a fixed answer."""
+def sees(behaviour, percepts):
+    """The arbiter's view of one behaviour on one step: it observes, then its guard answers."""
+    behaviour.observe(percepts)
+    return behaviour.applicable(percepts)
 
-    def __init__(self, applicable, command):
+
+class Fixed(Behaviour):
+    """A stand-in behaviour with a fixed answer; it logs its lifecycle in ``calls``."""
+
+    def __init__(self, applicable, command, calls=None):
         self._applicable, self.command = applicable, command
+        self.calls = [] if calls is None else calls
+
+    def observe(self, percepts):
+        self.calls.append(("observe", self))
 
     def applicable(self, percepts):
         return self._applicable
 
+    def start(self, percepts):
+        self.calls.append(("start", self))
+
     def act(self, percepts):
+        self.calls.append(("act", self))
         return self.command
+
+    def stop(self):
+        self.calls.append(("stop", self))
 
 
 def test_arbiter_runs_the_first_applicable_behaviour():
@@ -46,6 +65,28 @@ def test_arbiter_runs_the_first_applicable_behaviour():
     assert arbiter.step(Percepts()) == (0.2, 0.0)
     assert arbiter.active is high
     assert Arbiter([off]).step(Percepts()) == (0.0, 0.0)
+
+
+def test_arbiter_lets_every_behaviour_observe_and_starts_and_stops_the_one_that_drives():
+    calls = []
+    high, low = Fixed(False, (0.2, 0.0), calls), Fixed(True, (0.1, 0.0), calls)
+    arbiter = Arbiter([high, low])
+    arbiter.step(Percepts())
+    assert calls == [("observe", high), ("observe", low), ("start", low), ("act", low)]
+    del calls[:]
+    arbiter.step(Percepts())                    # the same behaviour again: no new start
+    assert calls == [("observe", high), ("observe", low), ("act", low)]
+    del calls[:]
+    high._applicable = True
+    arbiter.step(Percepts())
+    assert calls == [("observe", high), ("observe", low), ("stop", low), ("start", high), ("act", high)]
+    del calls[:]
+    high._applicable = low._applicable = False
+    assert arbiter.step(Percepts()) == (0.0, 0.0) and arbiter.active is None
+    assert calls == [("observe", high), ("observe", low), ("stop", high)]
+    del calls[:]
+    arbiter.stop()
+    assert calls == []                          # nothing drove: nothing to stop
 
 
 def test_behaviour_lists_in_priority_order():
@@ -93,7 +134,7 @@ def test_step_onto_token_drives_slowly_straight_and_records_sightings():
     # Two Pixy sightings since the last step, where the robot was when it saw them.
     snapshot = Percepts(sectors=free, pose=(1.0, 1.02, math.pi / 2), on_token=True,
                         pixy_points=[(0.99, 1.09), (0.99, 1.1)])
-    assert step.applicable(snapshot)
+    assert sees(step, snapshot)
     assert step.act(snapshot) == pytest.approx((0.22 / 7.0, 0.0))
     assert crossing.sightings == [(0.99, 1.09), (0.99, 1.1)]
     assert crossing.yaw == math.pi / 2
@@ -108,11 +149,11 @@ def test_sightings_count_while_a_wall_ahead_stops_the_crossing():
     step = StepOntoToken(crossing)
     blocked = Percepts(sectors={"front": 0.15}, pose=(1.0, 1.0, 0.0), on_token=True,
                        pixy_points=[(1.09, 1.0)])
-    assert not step.applicable(blocked)
+    assert not sees(step, blocked)
     assert crossing.sightings == [(1.09, 1.0)]
     # A registered token's sightings are no crossing.
-    step.applicable(Percepts(pose=(2.0, 1.0, 0.0), pixy_points=[(2.09, 1.0)],
-                             tokens=[registered(2.1, 1.0)]))
+    sees(step, Percepts(pose=(2.0, 1.0, 0.0), pixy_points=[(2.09, 1.0)],
+                   tokens=[registered(2.1, 1.0)]))
     assert crossing.sightings == [(1.09, 1.0)]
 
 
@@ -140,21 +181,21 @@ def test_move_towards_token_targets_the_nearest_unregistered_detection():
     pose = (1.0, 0.0, math.pi / 2)
     seen = Percepts(pose=pose, detections=[detection(0.4, 0.0), detection(0.6, 0.2)],
                     tokens=[registered(1.0, 0.4)])
-    assert move.applicable(seen)
+    assert sees(move, seen)
     assert move.target == pytest.approx((0.8, 0.6))     # the nearest one is registered
-    assert not move.applicable(Percepts(detections=[detection(0.4, 0.0)]))   # no pose
-    assert not MoveTowardsToken().applicable(Percepts(pose=pose))
+    assert not sees(move, Percepts(detections=[detection(0.4, 0.0)]))   # no pose
+    assert not sees(MoveTowardsToken(), Percepts(pose=pose))
 
 
 def test_move_towards_token_command_turns_to_the_token_and_slows_down_near_it():
     move = MoveTowardsToken()
     left = Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.5, 0.2)])
-    move.applicable(left)
+    sees(move, left)
     linear, angular = move.act(left)
     assert angular == pytest.approx(1.2 * math.atan2(0.2, 0.5))
     assert linear == pytest.approx(0.1 * math.hypot(0.5, 0.2) + 0.05)
     near = Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.25, 0.0)])
-    move.applicable(near)
+    sees(move, near)
     assert move.act(near)[0] < linear
 
 
@@ -162,7 +203,7 @@ def test_move_towards_token_keeps_clear_of_walls():
     move = MoveTowardsToken()
     ahead = Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.5, 0.0)],
                      sectors={"front_left": 0.15})
-    move.applicable(ahead)
+    sees(move, ahead)
     assert move.act(ahead)[1] < 0.0                     # wall ahead-left: turn right
     ahead.sectors.update(front_left=math.inf, front_right=0.15)
     assert move.act(ahead)[1] > 0.0
@@ -177,7 +218,7 @@ def test_move_towards_token_only_turns_with_a_wall_end_in_its_way():
     move = MoveTowardsToken()
     trap = Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.35, 0.1)],
                     sectors={"front": 0.6, "front_left": 0.5, "front_right": 0.2})
-    assert move.applicable(trap)
+    assert sees(move, trap)
     free_linear, free_angular = move.act(trap)
     assert free_linear > 0.05
     trap.free_ahead = 0.02
@@ -187,9 +228,12 @@ def test_move_towards_token_only_turns_with_a_wall_end_in_its_way():
 
 
 def approach(move, pose, token=(0.5, 0.0), **others):
-    """move.applicable on the view of a token at map `token` from `pose`."""
+    """One step of move alone on the view of a token at map `token` from `pose`: has it a target after?"""
     x, y, _ = compose(inverse(pose), (token[0], token[1], 0.0))
-    return move.applicable(Percepts(pose=pose, detections=[detection(x, y)], **others))
+    percepts = Percepts(pose=pose, detections=[detection(x, y)], **others)
+    if sees(move, percepts):
+        move.act(percepts)
+    return move.target is not None
 
 
 def test_move_towards_token_gives_up_a_token_it_cannot_get_nearer_to():
@@ -238,18 +282,19 @@ def test_search_hands_a_given_up_token_to_the_wall_follower():
     for _ in range(5):
         arbiter.step(stuck)
         behaviours.append(type(arbiter.active))
-    assert behaviours == [MoveTowardsToken] * 3 + [WallFollower] * 2
+    # The fourth step without progress gives up (and stands); the wall follower drives the next.
+    assert behaviours == [MoveTowardsToken] * 4 + [WallFollower]
 
 
 def test_move_towards_token_remembers_a_token_below_the_image():
     move = MoveTowardsToken()
-    move.applicable(Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.25, 0.0)]))
+    sees(move, Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.25, 0.0)]))
     # Out of the picture but still ahead of the Pixy: keep going.
-    assert move.applicable(Percepts(pose=(0.1, 0.0, 0.0)))
+    assert sees(move, Percepts(pose=(0.1, 0.0, 0.0)))
     # Passed under the Pixy, or registered meanwhile: let go.
-    assert not move.applicable(Percepts(pose=(0.3, 0.0, 0.0)))
-    move.applicable(Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.25, 0.0)]))
-    assert not move.applicable(Percepts(pose=(0.1, 0.0, 0.0), tokens=[registered(0.25, 0.0)]))
+    assert not sees(move, Percepts(pose=(0.3, 0.0, 0.0)))
+    sees(move, Percepts(pose=(0.0, 0.0, 0.0), detections=[detection(0.25, 0.0)]))
+    assert not sees(move, Percepts(pose=(0.1, 0.0, 0.0), tokens=[registered(0.25, 0.0)]))
 
 
 def test_search_priorities_on_one_snapshot():
@@ -333,10 +378,13 @@ def test_revisit_sighting_needs_a_map_a_pending_sighting_and_move_base():
     goals.is_available = False
     assert not revisit.applicable(corridor)
     goals.is_available = True
-    assert revisit.applicable(corridor)
+    assert revisit.applicable(corridor) and revisit.target is None      # chosen once it drives
+    revisit.act(corridor)
     assert (revisit.target.x, revisit.target.y) == (2.0, 0.0)     # the nearest
     corridor.tokens = [registered(2.02, 0.01)]
-    assert revisit.applicable(corridor) and revisit.target.x == 2.5
+    assert revisit.applicable(corridor)
+    revisit.act(corridor)
+    assert revisit.target.x == 2.5
     corridor.tokens.append(registered(2.5, 0.0, name=1))
     assert not revisit.applicable(corridor)
 
@@ -425,7 +473,9 @@ def test_revisit_sighting_picks_the_nearest_along_the_corridors():
     seen(sightings, 0.3, 0.55)      # 0.8 m away through the wall, 5 m round it
     seen(sightings, 2.0, -0.25)     # 1.7 m along the corridor
     revisit = RevisitSighting(sightings, Goals())
-    assert revisit.applicable(Percepts(pose=(0.3, -0.25, 0.0), map=u_map))
+    start = Percepts(pose=(0.3, -0.25, 0.0), map=u_map)
+    assert revisit.applicable(start)
+    revisit.act(start)
     assert (revisit.target.x, revisit.target.y) == (2.0, -0.25)
 
 
@@ -435,6 +485,22 @@ def test_a_sighting_at_a_wall_is_approached_from_where_the_robot_fits():
     assert costmap.cost_at(x, y) < INSCRIBED and abs(x - 1.0) < 0.06 and y < 0.2
     assert open_point_near(costmap, 1.0, 0.0, radius=0.3) == (1.0, 0.0)
     assert open_point_near(costmap, 1.0, 0.28, radius=0.02) is None
+
+
+def test_no_guard_changes_anything():
+    # Every behaviour of the search on one busy snapshot: a token under the Pixy, one in
+    # the camera, a pending sighting on the map and a wall on the left.
+    sightings = Sightings()
+    seen(sightings, 2.0, 0.0)
+    behaviours = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=sightings, goals=Goals())
+    snapshot = Percepts(sectors={"front": 1.0, "front_left": 0.23, "left": 0.2},
+                        left_wall=WallPoint(0.2, math.pi / 2), pose=(0.3, 0.0, 0.0), map=corridor_map(),
+                        detections=[detection(0.5, 0.1)], on_token=True, pixy_points=[(0.39, 0.0)])
+    for behaviour in behaviours:
+        behaviour.observe(snapshot)
+    state = pickle.dumps(behaviours)
+    assert sum(behaviour.applicable(snapshot) for behaviour in behaviours) >= 4
+    assert pickle.dumps(behaviours) == state
 
 
 def test_search_revisits_sightings_between_the_camera_and_the_wall_follower():

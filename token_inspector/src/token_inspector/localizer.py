@@ -53,7 +53,7 @@ from collections import deque, namedtuple
 from statistics import median
 
 from grid_navigation.planar import normalize_angle
-from token_detector.behaviours import Arbiter
+from token_detector.arbiter import Arbiter
 from token_detector.wall_following import left_wall_behaviours
 
 # Index of the x, y and yaw variances in a row-major 6 x 6 covariance.

@@ -14,7 +14,7 @@ on move_base for this goal, and the node runs the ``WallFollowerRunner``
 until the token is visited.
 
 ``WallFollowerRunner`` is an ordered list of behaviours, highest priority
-first, each with ``applicable(percepts)`` and ``act(percepts)``:
+first, with token_detector.arbiter's lifecycle:
 
 1. TurnTowardsGoal: once per start, turn on the spot to face the goal,
    the way round whose sweep the scan shows clear (none if neither is);
@@ -47,7 +47,7 @@ from grid_navigation.dynamic_window import DynamicWindowController, footprint_cl
 from grid_navigation.planar import normalize_angle
 from grid_navigation.recovery import CHECK_TIME
 
-from token_detector.behaviours import Arbiter
+from token_detector.arbiter import Arbiter, Behaviour
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
                                            limit_command)
 
@@ -168,7 +168,7 @@ class Target(object):
         return normalize_angle(math.atan2(self.xy[1] - pose[1], self.xy[0] - pose[0]) - pose[2])
 
 
-class TurnTowardsGoal(object):
+class TurnTowardsGoal(Behaviour):
     """Right after a start, turn on the spot until facing the goal.
 
     The footprint circle sits 3.2 cm behind the wheel axle, so a turn on the
@@ -204,7 +204,7 @@ class TurnTowardsGoal(object):
         return 0.0, 0.0
 
 
-class UnlessGoalAhead(object):
+class UnlessGoalAhead(Behaviour):
     """A wall behaviour that stands back while the goal is near, straight ahead and clear.
 
     Without this the left-wall follower would drive past a token in the
@@ -227,14 +227,23 @@ class UnlessGoalAhead(object):
         return (gap < self.near and abs(self.target.bearing(percepts.pose)) < self.cone
                 and percepts.sectors["front"] > gap + self.clearance)
 
+    def observe(self, percepts):
+        self.behaviour.observe(percepts)
+
     def applicable(self, percepts):
         return not self.goal_ahead(percepts) and self.behaviour.applicable(percepts)
+
+    def start(self, percepts):
+        self.behaviour.start(percepts)
 
     def act(self, percepts):
         return self.behaviour.act(percepts)
 
+    def stop(self):
+        self.behaviour.stop()
 
-class TowardsGoal(object):
+
+class TowardsGoal(Behaviour):
     """Steer for the goal, slowing down for what is ahead (like FindWall, with a direction)."""
 
     def __init__(self, target, params, k_bearing=1.5):
