@@ -19,10 +19,8 @@ so the wall follower only runs once every sighting is settled.
 
 import math
 
-import numpy as np
-
-from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
-from grid_navigation.geodesic import costmap_free_space, distance_at, geodesic_distances
+from grid_navigation.costmap import costmap_from_occupancy
+from grid_navigation.geodesic import FreeSpace
 from grid_navigation.planar import compose, inverse
 
 from token_detector.arbiter import Behaviour
@@ -295,29 +293,6 @@ class MoveTowardsToken(Behaviour):
         return limit_command(clamp(linear, 0.0, self.wall_params.max_speed), angular)
 
 
-def open_point_near(costmap, x, y, radius):
-    """Nearest point to (x, y), within radius, where the robot's centre may be; None if none is.
-
-    A token next to a wall lies closer to it than the robot's radius, a goal
-    the planner refuses, though the robot can stand on the token from there.
-    """
-    row, col = costmap.world_to_cell(x, y)
-    reach = int(math.ceil(radius / costmap.resolution))
-    rows = np.arange(max(row - reach, 0), min(row + reach + 1, costmap.shape[0]))
-    cols = np.arange(max(col - reach, 0), min(col + reach + 1, costmap.shape[1]))
-    if not len(rows) or not len(cols):
-        return None
-    rr, cc = np.meshgrid(rows, cols, indexing="ij")
-    distance = np.hypot(rr - row, cc - col) * costmap.resolution
-    candidates = (costmap.costs[rr, cc] < INSCRIBED) & (distance <= radius)
-    if not candidates.any():
-        return None
-    best = np.argmin(np.where(candidates, distance, np.inf))
-    if distance.flat[best] == 0.0:
-        return x, y
-    return costmap.cell_to_world(int(rr.flat[best]), int(cc.flat[best]))
-
-
 # States of a GoalClient's goal.
 GOAL_ACTIVE, GOAL_REACHED, GOAL_FAILED = "active", "reached", "failed"
 
@@ -378,8 +353,9 @@ class RevisitSighting(Behaviour):
         self.progress = ProgressWatch(progress_time, progress_distance)
         self.target = None
         self._sent = None       # the target whose goal the GoalClient has
-        self._way = None        # (geodesic field, resolution, origin) of the way to _way_to's goal
+        self._way = None        # (FreeSpace, geodesic field) of the way to _way_to's goal
         self._way_to = None
+        self._free_space = None     # (costmap, its FreeSpace or None when it has none)
 
     def applicable(self, percepts):
         return (percepts.pose is not None and percepts.map is not None and self.goals.available()
@@ -393,7 +369,7 @@ class RevisitSighting(Behaviour):
         if self._sent is not self.target and not self._send(percepts):
             return self._give_up()
         command = self.goals.drive(percepts)
-        way_left = distance_at(self._way[0], self._way[1], self._way[2], percepts.pose[:2])
+        way_left = self._way[0].distance_at(self._way[1], percepts.pose[:2])
         if math.isfinite(way_left):
             self.progress.update(way_left, percepts.time)
         if self.goals.state() == GOAL_ACTIVE:
@@ -409,15 +385,14 @@ class RevisitSighting(Behaviour):
 
     def _send(self, percepts):
         """Send the target's goal; False when the map leaves no place to stand near it."""
-        costmap = self.goals.costmap_of(percepts.map)
-        goal = open_point_near(costmap, self.target.x, self.target.y, self.snap_radius)
+        space = self._space(percepts)
+        goal = None if space is None else space.open_point(self.target.x, self.target.y, self.snap_radius)
         if goal is None:
             return False
         pose = percepts.pose
         self.goals.send((goal[0], goal[1], math.atan2(goal[1] - pose[1], goal[0] - pose[0])), percepts)
         if self._way_to is not self.target:
-            free, origin = costmap_free_space(costmap)
-            self._way = (geodesic_distances(free, costmap.resolution, origin, goal), costmap.resolution, origin)
+            self._way = (space, space.distances_from(goal))
             self._way_to = self.target
         self._sent = self.target
         self.progress.reset()
@@ -429,21 +404,28 @@ class RevisitSighting(Behaviour):
             self.goals.cancel()
             self._sent = None
 
-    def _goal_point(self, sighting, costmap):
-        return open_point_near(costmap, sighting.x, sighting.y, self.snap_radius) or (sighting.x, sighting.y)
+    def _space(self, percepts):
+        """The FreeSpace of the costmap the goals are planned on, made once per costmap."""
+        costmap = self.goals.costmap_of(percepts.map)
+        if self._free_space is None or self._free_space[0] is not costmap:
+            try:
+                space = FreeSpace(costmap)
+            except ValueError:
+                space = None
+            self._free_space = (costmap, space)
+        return self._free_space[1]
 
     def _nearest(self, pending, percepts):
         """The sighting nearest along the corridors (in a straight line when none is reachable)."""
-        costmap = self.goals.costmap_of(percepts.map)
+        space = self._space(percepts)
         pose = percepts.pose
-        start = open_point_near(costmap, pose[0], pose[1], self.snap_radius)
+        start = None if space is None else space.open_point(pose[0], pose[1], self.snap_radius)
         distances = {}
         if start is not None:
-            free, origin = costmap_free_space(costmap)
-            field = geodesic_distances(free, costmap.resolution, origin, start)
+            field = space.distances_from(start)
             for sighting in pending:
-                distances[sighting] = distance_at(field, costmap.resolution, origin,
-                                                  self._goal_point(sighting, costmap))
+                goal = space.open_point(sighting.x, sighting.y, self.snap_radius) or (sighting.x, sighting.y)
+                distances[sighting] = space.distance_at(field, goal)
         return min(pending, key=lambda s: (distances.get(s, math.inf), s.distance(pose[0], pose[1])))
 
 

@@ -6,14 +6,14 @@ import pickle
 import numpy as np
 import pytest
 
-from grid_navigation.costmap import INSCRIBED, costmap_from_occupancy
+from grid_navigation.costmap import INSCRIBED
 from grid_navigation.planar import compose, inverse
 from map_files.map_io import OccupancyMap
 from map_files.token_file import Token
 from token_detector.arbiter import Arbiter, Behaviour
 from token_detector.behaviours import (GOAL_ACTIVE, GOAL_FAILED, GOAL_REACHED, CaptureToken,
                                        MoveTowardsToken, RevisitSighting, SlamCostmap, StepOntoToken,
-                                       TokenPass, mapping_behaviours, open_point_near, search_behaviours)
+                                       TokenPass, mapping_behaviours, search_behaviours)
 from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
@@ -480,11 +480,14 @@ def test_revisit_sighting_picks_the_nearest_along_the_corridors():
 
 
 def test_a_sighting_at_a_wall_is_approached_from_where_the_robot_fits():
-    costmap = costmap_from_occupancy(corridor_map().data, 0.05, (-0.05, -0.35, 0.0))
-    x, y = open_point_near(costmap, 1.0, 0.28, radius=0.3)
-    assert costmap.cost_at(x, y) < INSCRIBED and abs(x - 1.0) < 0.06 and y < 0.2
-    assert open_point_near(costmap, 1.0, 0.0, radius=0.3) == (1.0, 0.0)
-    assert open_point_near(costmap, 1.0, 0.28, radius=0.02) is None
+    sightings = Sightings()
+    seen(sightings, 1.0, 0.28)      # 2 cm from the corridor's wall
+    goals = Goals()
+    revisit = RevisitSighting(sightings, goals, snap_radius=0.3)
+    snapshot = Percepts(pose=(0.3, 0.0, 0.0), map=corridor_map())
+    revisit.act(snapshot)
+    (x, y, _), = goals.sent
+    assert goals.costmap_of(snapshot.map).cost_at(x, y) < INSCRIBED and abs(x - 1.0) < 0.06 and y < 0.2
 
 
 def test_no_guard_changes_anything():

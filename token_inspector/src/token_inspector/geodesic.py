@@ -1,7 +1,8 @@
 """Path lengths on the map between the robot and the tokens.
 
 The robot's centre may go where grid_navigation's planner lets it: the cells
-of the inflated costmap outside the inscribed band (``costmap_free_space``).
+of the inflated costmap outside the inscribed band (grid_navigation's
+FreeSpace).
 Lengths are grid_navigation's reference geodesic on that free space: Dijkstra
 with 32 move directions, at most 1.3 % above the true shortest path. One
 Dijkstra run from a token gives its distance to every cell at once, so
@@ -18,11 +19,10 @@ are reported and get no field: the robot can never stand on them.
 import math
 
 import numpy as np
-from scipy import ndimage
 
 from current_pos.conversions import occupancy_map_from_msg
 from grid_navigation.costmap import costmap_from_occupancy, obstacle_cells
-from grid_navigation.geodesic import costmap_free_space, geodesic_distances
+from grid_navigation.geodesic import FreeSpace
 
 # Farthest a point may be moved to reach free space (m): a robot localized
 # against a wall or a token near one, but not a point deep inside a wall.
@@ -30,11 +30,12 @@ SNAP_RADIUS = 0.25
 
 
 class GeodesicMap(object):
-    """Free space of an occupancy grid and geodesic distance fields on it.
+    """Free space of an occupancy grid (grid_navigation's FreeSpace) and geodesic distance fields on it.
 
     occupancy: OccupancyGrid values (rows, cols), row 0 at the bottom;
     origin: (x, y, yaw) of cell (0, 0)'s lower-left corner, yaw 0.
     inscribed_radius: the robot's radius (m), as for grid_navigation's costmap.
+    ``free``, ``resolution`` and ``origin`` are the FreeSpace's cropped grid.
     """
 
     def __init__(self, occupancy, resolution, origin, inscribed_radius=0.105,
@@ -44,25 +45,17 @@ class GeodesicMap(object):
         occupancy = np.asarray(occupancy)
         costmap = costmap_from_occupancy(occupancy, resolution, origin,
                                          inscribed_radius=inscribed_radius)
-        free, free_origin = costmap_free_space(costmap)
-        if not free.any():
+        try:
+            self.space = FreeSpace(costmap)
+        except ValueError:
             raise ValueError("the map has no free space for a robot of radius %.3f m"
                              % inscribed_radius)
-        # Dijkstra builds a graph over every cell it is given: crop to the
-        # free cells' bounding box (a map is mostly unknown space around them).
-        rows, cols = np.nonzero(free)
-        self._crop = (slice(rows.min(), rows.max() + 1), slice(cols.min(), cols.max() + 1))
-        self.free = free[self._crop]
+        self.free, self.resolution, self.origin = self.space.free, self.space.resolution, self.space.origin
+        self.cell_centre = self.space.cell_centre
         self.obstacles = obstacle_cells(occupancy)
-        self.resolution = float(resolution)
-        self.origin = (free_origin[0] + cols.min() * self.resolution,
-                       free_origin[1] + rows.min() * self.resolution)
         self._map_origin = tuple(origin[:2])
         self._map_shape = occupancy.shape
         self.snap_radius = float(snap_radius)
-        # For every cropped cell, the nearest free cell (itself when free).
-        _, nearest = ndimage.distance_transform_edt(~self.free, return_indices=True)
-        self._nearest_row, self._nearest_col = nearest
 
     @classmethod
     def from_message(cls, msg, inscribed_radius=0.105, snap_radius=SNAP_RADIUS):
@@ -70,22 +63,21 @@ class GeodesicMap(object):
         grid = occupancy_map_from_msg(msg)
         return cls(grid.data, grid.resolution, grid.origin, inscribed_radius, snap_radius)
 
+    def _no_free_space(self, x, y):
+        return ValueError("(%.2f, %.2f) has no free space within %.2f m" % (x, y, self.snap_radius))
+
     def approach_point(self, x, y):
-        """Where the robot's centre should go to stand on (x, y): the point itself when it can
-        be reached, else the nearest free cell's centre; ValueError when none is within
-        snap_radius. A token phase 1 placed closer to a wall than the robot's radius is a goal
-        move_base rejects, though the robot can stand on it from a few cm away."""
-        row, col, step = self.snap(x, y)
-        return (x, y) if step == 0.0 else self.cell_centre(row, col)
+        """Where the robot's centre should go to stand on (x, y) (FreeSpace.open_point);
+        ValueError when no free cell is within snap_radius. A token phase 1 placed closer to a
+        wall than the robot's radius is a goal move_base rejects."""
+        point = self.space.open_point(x, y, self.snap_radius)
+        if point is None:
+            raise self._no_free_space(x, y)
+        return point
 
     def _map_cell(self, x, y):
         return (int(math.floor((y - self._map_origin[1]) / self.resolution)),
                 int(math.floor((x - self._map_origin[0]) / self.resolution)))
-
-    def cell_centre(self, row, col):
-        """World point of a cropped cell's centre."""
-        return (self.origin[0] + (col + 0.5) * self.resolution,
-                self.origin[1] + (row + 0.5) * self.resolution)
 
     def check_point(self, x, y):
         """None for a point the robot may stand on (after snapping), else the problem."""
@@ -101,31 +93,16 @@ class GeodesicMap(object):
         return None
 
     def snap(self, x, y):
-        """(row, col, step): the free cell of (x, y) and the distance to get there.
-
-        A point in a free cell is measured from that cell's centre, like
-        every length of the field (step 0). Any other point is moved to the
-        nearest free cell's centre; ValueError when none is within snap_radius.
-        """
-        row = int(math.floor((y - self.origin[1]) / self.resolution))
-        col = int(math.floor((x - self.origin[0]) / self.resolution))
-        rows, cols = self.free.shape
-        if 0 <= row < rows and 0 <= col < cols and self.free[row, col]:
-            return row, col, 0.0
-        inside = min(max(row, 0), rows - 1), min(max(col, 0), cols - 1)
-        row, col = int(self._nearest_row[inside]), int(self._nearest_col[inside])
-        cx, cy = self.cell_centre(row, col)
-        step = math.hypot(cx - x, cy - y)
-        if step > self.snap_radius:
-            raise ValueError("(%.2f, %.2f) has no free space within %.2f m"
-                             % (x, y, self.snap_radius))
-        return row, col, step
+        """(row, col, step) of FreeSpace.snap; ValueError when no free cell is within snap_radius."""
+        snapped = self.space.snap(x, y, self.snap_radius)
+        if snapped is None:
+            raise self._no_free_space(x, y)
+        return snapped
 
     def field_from(self, x, y):
         """(distances, step): geodesic distance (m) from (x, y)'s free cell to every cell."""
         row, col, step = self.snap(x, y)
-        return geodesic_distances(self.free, self.resolution, self.origin,
-                                  self.cell_centre(row, col)), step
+        return self.space.distances_from(self.cell_centre(row, col)), step
 
     def length_in_field(self, field, x, y):
         """Geodesic length from a field's source to (x, y) (inf where unreachable)."""
