@@ -93,3 +93,21 @@ in_process_navigator:
   vx_samples: 6
   vth_samples: 9
   planner_period: 10.0      # s between replans (and whenever the robot strays from the plan)
+
+# Stuck (token_detector.unstick): in contact a wall is nearer than the LiDAR's 12 cm minimum range
+# and drops out of the scan. Told over the last window s to drive min_distance m or turn min_turn
+# rad, and the pose made less than max_share of both: back off back_distance at back_speed against
+# the way it pressed (if it only turned: the roomier straight way, then the other), else turn
+# turn_back at turn_speed against its turn, each for at most max_time s; stuck again within
+# retry_distance of the last back-off, the next way, and farther (see unstick.Unstick).
+unstick:
+  window: 3.0
+  min_distance: 0.05
+  min_turn: 0.5
+  max_share: 0.2
+  back_distance: 0.08
+  back_speed: 0.05
+  turn_back: 0.5
+  turn_speed: 0.5
+  max_time: 4.0
+  retry_distance: 0.3

@@ -53,6 +53,24 @@ wall_following:
 align_tolerance: 0.15         # rad, TurnTowardsGoal is done within this of the goal's bearing
 goal_near: 0.5                # m, a goal this near, ahead and clear is driven to straight
 
+# Stuck (token_detector.unstick): in contact a wall is nearer than the LiDAR's 12 cm minimum range
+# and drops out of the scan. Told over the last window s to drive min_distance m or turn min_turn
+# rad, and the pose made less than max_share of both: back off back_distance at back_speed against
+# the way it pressed (if it only turned: the roomier straight way, then the other), else turn
+# turn_back at turn_speed against its turn, each for at most max_time s; stuck again within
+# retry_distance of the last back-off, the next way, and farther (see unstick.Unstick).
+unstick:
+  window: 3.0
+  min_distance: 0.05
+  min_turn: 0.5
+  max_share: 0.2
+  back_distance: 0.08
+  back_speed: 0.05
+  turn_back: 0.5
+  turn_speed: 0.5
+  max_time: 4.0
+  retry_distance: 0.3
+
 # Visit: the robot stands on the token.
 # m, base within this of the centre by the localized pose: half a 10 cm token less amcl's error.
 # With 0.05, amcl 1-2 cm off put the true base 5.6 cm from the centre, off the paper (5token_full).

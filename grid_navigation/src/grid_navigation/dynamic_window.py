@@ -228,12 +228,23 @@ class DynamicWindowController(object):
         a tight spot), no less than now, so the robot can always get out."""
         return min(self.p["safety_margin"], self.clearance(obstacles) - 1e-3)
 
-    def motion_is_safe(self, v, w, duration, obstacles):
-        """Does (v, w) for duration keep the footprint out of the safety margin?"""
+    def motion_clearance(self, v, w, duration, obstacles):
+        """The least distance (m) from the footprint to a scan point while driving (v, w) for duration."""
         p = self.p
         xs, ys, yaws = arc_poses(v, w, duration)
-        clearance = footprint_clearance(obstacles, xs, ys, yaws, p["footprint_offset"], p["robot_radius"])
-        return bool(clearance.min() >= self._floor(obstacles))
+        return float(footprint_clearance(obstacles, xs, ys, yaws, p["footprint_offset"], p["robot_radius"]).min())
+
+    def motion_is_safe(self, v, w, duration, obstacles):
+        """Does (v, w) for duration keep the footprint out of the safety margin?"""
+        return self.motion_clearance(v, w, duration, obstacles) >= self._floor(obstacles)
+
+    def roomier_straight_way(self, distance, obstacles):
+        """+1 (ahead) or -1 (back): whichever straight run of distance (m) leaves the footprint
+        farther from the scan points; ahead when they tie."""
+        p = self.p
+        ahead, back = (footprint_clearance(obstacles, way * distance, 0.0, 0.0, p["footprint_offset"],
+                                           p["robot_radius"]) for way in (1.0, -1.0))
+        return 1.0 if ahead >= back else -1.0
 
     def turn_is_safe(self, angle, obstacles):
         """Can the robot turn on the spot by angle (rad, signed), braking from its speed first?

@@ -28,6 +28,7 @@ from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.progress import ProgressWatch
 from token_detector.token_anchor import Anchor
 from token_detector.token_registry import DUPLICATE_DISTANCE, any_registered_token_within_distance
+from token_detector.unstick import Unstick
 from token_detector.wall_following import WallFollowingParams, clamp, left_wall_behaviours, limit_command
 
 
@@ -429,17 +430,18 @@ class RevisitSighting(Behaviour):
         return min(pending, key=lambda s: (distances.get(s, math.inf), s.distance(pose[0], pose[1])))
 
 
-def mapping_behaviours(wall_params, monitor):
-    """The first round trip: follow the left wall, find one when there is none."""
-    return left_wall_behaviours(wall_params, monitor)
+def mapping_behaviours(wall_params, monitor, unstick=None):
+    """The first round trip: follow the left wall, find one when there is none; off a wall
+    the robot presses on (unstick: keyword arguments of Unstick)."""
+    return [Unstick(**(unstick or {}))] + left_wall_behaviours(wall_params, monitor)
 
 
 def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
-                      move_towards=None, sightings=None, goals=None, revisit=None):
+                      move_towards=None, sightings=None, goals=None, revisit=None, unstick=None):
     """The token search, highest priority first.
 
-    step_onto, move_towards, revisit: keyword arguments of StepOntoToken,
-    MoveTowardsToken and RevisitSighting (e.g. from the parameter file).
+    step_onto, move_towards, revisit, unstick: keyword arguments of StepOntoToken,
+    MoveTowardsToken, RevisitSighting and Unstick (e.g. from the parameter file).
     sightings: the camera's Sightings to revisit with move_base through goals
     (a GoalClient); None searches as the seed did, by wall following alone.
     """
@@ -447,6 +449,7 @@ def search_behaviours(wall_params, registry, pass_distance=0.05, step_onto=None,
     step = StepOntoToken(token_pass, **(step_onto or {}))
     revisit = None if sightings is None else RevisitSighting(sightings, goals, **(revisit or {}))
     return [behaviour for behaviour in (
+        Unstick(**(unstick or {})),
         step,
         CaptureToken(token_pass, registry, pixy_forward=step.pixy_forward),
         MoveTowardsToken(wall_params, **(move_towards or {})),

@@ -14,6 +14,9 @@ the node only has to publish, print and save:
   navigator or move_base); ``revisit_sighting: enabled: false`` in the
   parameters, or no goals, searches by wall following alone, as the seed.
 - DONE once ``num_tokens`` tokens are registered: the robot stands still.
+
+In both lists Unstick comes first: a ``STUCK`` event each time it takes over
+from a robot that was told to move and did not (token_detector.unstick).
 """
 
 import yaml
@@ -22,17 +25,18 @@ from token_detector.arbiter import Arbiter
 from token_detector.behaviours import CaptureToken, RevisitSighting, mapping_behaviours, search_behaviours
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
+from token_detector.unstick import Unstick
 from token_detector.wall_following import WallFollowingParams
 
 MAPPING, SEARCHING, DONE = "mapping", "searching", "done"
-ROUNDTRIP_COMPLETE, TOKEN_REGISTERED, TOKEN_KNOWN, FINISHED = (
-    "roundtrip_complete", "token_registered", "token_known", "finished")
+ROUNDTRIP_COMPLETE, TOKEN_REGISTERED, TOKEN_KNOWN, FINISHED, STUCK = (
+    "roundtrip_complete", "token_registered", "token_known", "finished", "stuck")
 ROUNDTRIP_MESSAGE = "Initial roundtrip complete! Switched to different behaviors"
 
 # Sections of param/token_detector.yaml the mission reads; each maps to the
 # keyword arguments of one class, whose defaults are the seed's values.
 PARAM_SECTIONS = ("wall_following", "roundtrip", "step_onto_token", "move_towards_token",
-                  "token_pass", "sightings", "revisit_sighting")
+                  "token_pass", "sightings", "revisit_sighting", "unstick")
 
 
 def load_params(path):
@@ -78,14 +82,15 @@ class TokenMission(object):
         self.monitor = RoundtripMonitor(**params.get("roundtrip", {}))
         self.sightings = Sightings(**params.get("sightings", {}))
         revisit = dict(params.get("revisit_sighting", {}))
-        self.mapping = Arbiter(mapping_behaviours(wall_params, self.monitor))
+        self.mapping = Arbiter(mapping_behaviours(wall_params, self.monitor, params.get("unstick")))
         self.search = Arbiter(search_behaviours(
             wall_params, registry, step_onto=params.get("step_onto_token"),
-            move_towards=params.get("move_towards_token"),
+            move_towards=params.get("move_towards_token"), unstick=params.get("unstick"),
             sightings=self.sightings if revisit.pop("enabled", True) and goals is not None else None,
             goals=goals, revisit=revisit,
             **params.get("token_pass", {})))
         self.phase = SEARCHING if skip_roundtrip else MAPPING
+        self.command = None     # the last step's, for the percepts of the next (Unstick)
 
     def _search_behaviour(self, kind):
         return next((b for b in self.search.behaviours if isinstance(b, kind)), None)
@@ -100,11 +105,25 @@ class TokenMission(object):
         return self._search_behaviour(CaptureToken).crossing
 
     def step(self, percepts):
+        percepts.command = self.command
+        step = self._step(percepts)
+        self.command = step.command
+        return step
+
+    @staticmethod
+    def _arbitrate(arbiter, percepts, events):
+        was = arbiter.active
+        command = arbiter.step(percepts)
+        if isinstance(arbiter.active, Unstick) and arbiter.active is not was:
+            events.append(STUCK)
+        return command
+
+    def _step(self, percepts):
         events = []
         if self.phase != DONE:
             self.sightings.observe(percepts)
         if self.phase == MAPPING:
-            command = self.mapping.step(percepts)
+            command = self._arbitrate(self.mapping, percepts, events)
             behaviour = type(self.mapping.active).__name__
             if self.monitor.done:
                 self.mapping.stop()
@@ -115,7 +134,7 @@ class TokenMission(object):
             return MissionStep((0.0, 0.0), None, events)
         percepts.tokens = list(self.registry.tokens)
         before = len(self.registry)
-        command = self.search.step(percepts)
+        command = self._arbitrate(self.search, percepts, events)
         behaviour = type(self.search.active).__name__
         if len(self.registry) > before:
             events.append(TOKEN_REGISTERED)

@@ -71,11 +71,13 @@ class Percepts(object):
     map: the SLAM map (map_files.map_io.OccupancyMap), or None; the same
         object until a new map arrives.
     time: seconds (ROS time in the node).
+    command: (linear, angular) the driver gave at its previous step, or None
+        (none yet, or move_base drove); the driver fills it in (unstick).
     """
 
     def __init__(self, sectors=None, left_wall=None, pose=None, detections=(),
                  on_token=False, pixy_points=(), tokens=(), free_ahead=math.inf,
-                 obstacles=None, scan_pose=None, map=None, time=0.0):
+                 obstacles=None, scan_pose=None, map=None, time=0.0, command=None):
         self.sectors = dict((name, math.inf) for name in SECTORS)
         self.sectors.update(sectors or {})
         self.left_wall = left_wall
@@ -89,6 +91,7 @@ class Percepts(object):
         self.scan_pose = scan_pose
         self.map = map
         self.time = float(time)
+        self.command = command
 
     def __repr__(self):
         return "Percepts(%r)" % self.__dict__

@@ -18,6 +18,7 @@ from token_detector.percepts import Detection, Percepts, WallPoint
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.token_registry import TokenRegistry
+from token_detector.unstick import Unstick
 from token_detector.wall_following import FindWall, WallFollower, WallFollowingParams
 
 
@@ -92,12 +93,12 @@ def test_arbiter_lets_every_behaviour_observe_and_starts_and_stops_the_one_that_
 def test_behaviour_lists_in_priority_order():
     params, registry = WallFollowingParams(), TokenRegistry()
     mapping = mapping_behaviours(params, RoundtripMonitor())
-    assert [type(b) for b in mapping] == [WallFollower, FindWall]
+    assert [type(b) for b in mapping] == [Unstick, WallFollower, FindWall]
     search = search_behaviours(params, registry)
-    assert [type(b) for b in search] == [StepOntoToken, CaptureToken, MoveTowardsToken,
+    assert [type(b) for b in search] == [Unstick, StepOntoToken, CaptureToken, MoveTowardsToken,
                                          WallFollower, FindWall]
     # StepOntoToken and CaptureToken share one crossing.
-    assert search[0].token_pass is search[1].token_pass
+    assert search[1].token_pass is search[2].token_pass
 
 
 def test_token_pass_estimates_the_middle_of_the_sightings():
@@ -508,5 +509,5 @@ def test_no_guard_changes_anything():
 
 def test_search_revisits_sightings_between_the_camera_and_the_wall_follower():
     search = search_behaviours(WallFollowingParams(), TokenRegistry(), sightings=Sightings(), goals=Goals())
-    assert [type(b) for b in search] == [StepOntoToken, CaptureToken, MoveTowardsToken,
+    assert [type(b) for b in search] == [Unstick, StepOntoToken, CaptureToken, MoveTowardsToken,
                                          RevisitSighting, WallFollower, FindWall]

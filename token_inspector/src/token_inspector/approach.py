@@ -81,7 +81,7 @@ class TokenApproach(object):
         if lost:
             return [(END_GOAL,), (RELOCALIZE,)]
         if self.backup:
-            return [(COMMAND,) + tuple(self.wall_runner.step(percepts()))]
+            return self._wall_step(percepts())
         orders = [] if action == self.last else [(DEBUG, "token %d: %s" % (self.name, action))]
         if action == runners.SEND_GOAL:
             orders.append((SEND_GOAL, self.target))
@@ -91,7 +91,7 @@ class TokenApproach(object):
                 orders += [(WARN, "move_base %s on token %d (%d in a row); wall following for a while"
                             % (why, self.name, runner.failures)), (END_GOAL,)]
                 self.wall_runner.start(self.goal)
-            orders.append((COMMAND,) + tuple(self.wall_runner.step(percepts())))
+            orders += self._wall_step(percepts())
         elif action == runners.REACHED:
             # move_base is done but neither pose shows the robot on the token.
             runner.fail(now)
@@ -102,4 +102,11 @@ class TokenApproach(object):
             self.wall_runner.start(self.goal)
             self.backup = True
         self.last = action
+        return orders
+
+    def _wall_step(self, percepts):
+        backoffs = self.wall_runner.unstick.backoffs
+        orders = [(COMMAND,) + tuple(self.wall_runner.step(percepts))]
+        if self.wall_runner.unstick.backoffs > backoffs:
+            orders.append((WARN, "token %d: the robot was told to move and did not; backing off" % self.name))
         return orders

@@ -54,6 +54,7 @@ from statistics import median
 
 from grid_navigation.planar import normalize_angle
 from token_detector.arbiter import Arbiter
+from token_detector.unstick import Unstick
 from token_detector.wall_following import left_wall_behaviours
 
 # Index of the x, y and yaw variances in a row-major 6 x 6 covariance.
@@ -273,15 +274,18 @@ class LostCheck(object):
 
 
 class WallLocalizer(object):
-    """Left-wall following (phase 1's behaviours) until the gate passes.
+    """Left-wall following (phase 1's behaviours, Unstick first) until the gate passes.
 
     gate: a LocalizationGate, started by the caller when it triggers global
     localization. wall_params: token_detector WallFollowingParams.
+    unstick: keyword arguments of token_detector.unstick.Unstick.
     """
 
-    def __init__(self, gate, wall_params):
+    def __init__(self, gate, wall_params, unstick=None):
         self.gate = gate
-        self.arbiter = Arbiter(left_wall_behaviours(wall_params))
+        self.unstick = Unstick(**(unstick or {}))
+        self.arbiter = Arbiter([self.unstick] + left_wall_behaviours(wall_params))
+        self.command = None     # the last step's, for the percepts of the next
 
     @property
     def localized(self):
@@ -295,4 +299,6 @@ class WallLocalizer(object):
         """(linear, angular) while localizing; standing still once localized."""
         if self.localized:
             return 0.0, 0.0
-        return self.arbiter.step(percepts)
+        percepts.command = self.command
+        self.command = self.arbiter.step(percepts)
+        return self.command

@@ -16,13 +16,14 @@ until the token is visited.
 ``WallFollowerRunner`` is an ordered list of behaviours, highest priority
 first, with token_detector.arbiter's lifecycle:
 
-1. TurnTowardsGoal: once per start, turn on the spot to face the goal,
+1. Unstick (token_detector.unstick): told to move and not moving, back off;
+2. TurnTowardsGoal: once per start, turn on the spot to face the goal,
    the way round whose sweep the scan shows clear (none if neither is);
-2. TurnTowardsWall, 3. FollowWall: phase 1's left-wall following
+3. TurnTowardsWall, 4. FollowWall: phase 1's left-wall following
    (token_detector.wall_following) with a larger wall distance, so that
    move_base does not start its next try inside the walls' inflated cost;
    both stand back while the goal is straight ahead, near and clear;
-4. TowardsGoal: otherwise steer straight for the goal.
+5. TowardsGoal: otherwise steer straight for the goal.
 
 A recovery often starts where move_base gave up, next to a wall, and the
 wall laws look only at the left side and the front cone; in contact the
@@ -43,11 +44,12 @@ import math
 
 import numpy as np
 
-from grid_navigation.dynamic_window import DynamicWindowController, footprint_clearance
+from grid_navigation.dynamic_window import DynamicWindowController
 from grid_navigation.planar import normalize_angle
 from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.arbiter import Arbiter, Behaviour
+from token_detector.unstick import Unstick
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
                                            limit_command)
 
@@ -269,12 +271,13 @@ def phase2_wall_params(wall_distance=0.30, detection_distance=0.40, **others):
 
 
 class WallFollowerRunner(object):
-    """TurnTowardsGoal, TurnTowardsWall, FollowWall, TowardsGoal, in that priority.
+    """Unstick, TurnTowardsGoal, TurnTowardsWall, FollowWall, TowardsGoal, in that priority.
 
     wall_params: WallFollowingParams for the wall behaviours (phase2_wall_params).
+    unstick: keyword arguments of token_detector.unstick.Unstick.
     """
 
-    def __init__(self, wall_params=None, align_tolerance=0.15, near=0.5):
+    def __init__(self, wall_params=None, align_tolerance=0.15, near=0.5, unstick=None):
         self.target = Target()
         params = wall_params or phase2_wall_params()
         self.params = params
@@ -282,7 +285,10 @@ class WallFollowerRunner(object):
         # forbid every turn there, and a turn on the spot moves the footprint by centimetres only.
         self.motion_check = DynamicWindowController(safety_margin=RECOVERY_MARGIN)
         self.escape = 0.0   # the straight way out being driven (+1 ahead, -1 back, 0 none)
+        self.command = None     # the last step's, for the percepts of the next
+        self.unstick = Unstick(**(unstick or {}))
         self.arbiter = Arbiter([
+            self.unstick,
             TurnTowardsGoal(self.target, align_tolerance, turn_check=self.motion_check),
             UnlessGoalAhead(TurnTowardsWall(params), self.target, near),
             UnlessGoalAhead(FollowWall(params), self.target, near),
@@ -306,6 +312,11 @@ class WallFollowerRunner(object):
         Every motion is checked against percepts.obstacles, the scan's points
         in base_footprint.
         """
+        percepts.command = self.command
+        self.command = self._checked_command(percepts)
+        return self.command
+
+    def _checked_command(self, percepts):
         obstacles = self.target.obstacles = percepts.obstacles
         linear, angular = self.arbiter.step(percepts)
         linear = min(linear, self.params.free_speed(percepts.free_ahead))
@@ -319,15 +330,8 @@ class WallFollowerRunner(object):
         # Once chosen, the way out is kept: with the LDS-01's +-1.5 cm noise the two ways
         # often look alike, and choosing anew each step would only rock the robot.
         if not self.escape:
-            self.escape = self._escape_way(obstacles)
+            self.escape = self.motion_check.roomier_straight_way(ESCAPE_SPEED * CHECK_TIME, obstacles)
         if check(self.escape * ESCAPE_SPEED, 0.0, CHECK_TIME, obstacles):
             return self.escape * ESCAPE_SPEED, 0.0
         self.escape = 0.0
         return 0.0, 0.0
-
-    def _escape_way(self, obstacles):
-        """+1 (ahead) or -1 (back), whichever straight run leaves the footprint farther from the scan points."""
-        p = self.motion_check.p
-        ends = [footprint_clearance(obstacles, way * ESCAPE_SPEED * CHECK_TIME, 0.0, 0.0,
-                                    p["footprint_offset"], p["robot_radius"]) for way in (1.0, -1.0)]
-        return 1.0 if ends[0] >= ends[1] else -1.0

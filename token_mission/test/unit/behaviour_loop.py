@@ -47,6 +47,7 @@ class ClosedLoop(object):
 
     def percepts(self, **others):
         scan = self.lidar.scan(self.robot.pose)
+        others.setdefault("time", self.robot.time)
         return percepts_from_scan(scan, ANGLE_MIN, ANGLE_INCREMENT, RANGE_MIN,
                                   pose=self.map_pose(), **others)
 

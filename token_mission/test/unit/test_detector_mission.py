@@ -6,7 +6,7 @@ from grid_navigation.planar import compose, inverse
 from labyrinth_sim.world_map import world_occupancy_map
 from map_files.token_file import Token, read_tokens
 from token_detector.in_process_goals import InProcessGoals
-from token_detector.mission import DONE, FINISHED, ROUNDTRIP_COMPLETE, TokenMission
+from token_detector.mission import DONE, FINISHED, ROUNDTRIP_COMPLETE, STUCK, TokenMission
 from token_detector.token_registry import TokenRegistry
 
 
@@ -20,7 +20,7 @@ def test_small_world_mission_finds_every_token_once_and_precisely(tmp_path):
         events += step.events
         loop.step(step.command)
     assert events[0] == ROUNDTRIP_COMPLETE and events[-1] == FINISHED
-    assert loop.robot.bumps == 0
+    assert loop.robot.bumps == 0 and STUCK not in events   # Unstick never took a robot that moved
     # Map positions against the truth moved into the map frame (start pose).
     matched = set()
     for token in read_tokens(registry.path):
