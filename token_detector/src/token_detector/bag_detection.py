@@ -9,8 +9,6 @@ import os
 import struct
 import sys
 
-import yaml
-
 try:
     from rosbags.rosbag1 import Reader, ReaderError
     from rosbags.serde import SerdeError
@@ -20,6 +18,7 @@ except ImportError as error:   # reported by detect_in_bag as one line, not at i
 else:
     ROSBAGS_MISSING = None
 
+from token_detector.mission import read_sections
 from token_detector.pixy_detector import blocks_of
 from token_detector.raspicam_detector import decode_jpeg
 
@@ -51,16 +50,10 @@ def detector_params(path):
     if path is None:
         return {}, {}
     try:
-        with open(path) as stream:
-            data = yaml.safe_load(stream) or {}
-    except (IOError, OSError, yaml.YAMLError) as error:
-        raise BagError("%s: cannot read parameters: %s" % (path, error))
-    if not isinstance(data, dict):
-        raise BagError("%s: expected a mapping of parameter sections" % path)
-    sections = [data.get(name) or {} for name in ("raspicam", "pixy")]
-    if not all(isinstance(section, dict) for section in sections):
-        raise BagError("%s: raspicam and pixy must be mappings" % path)
-    return sections
+        sections = read_sections(path, ("raspicam", "pixy"))
+    except ValueError as error:
+        raise BagError(str(error))
+    return sections["raspicam"], sections["pixy"]
 
 
 def seconds(stamp):

@@ -41,6 +41,12 @@ PARAM_SECTIONS = ("wall_following", "roundtrip", "step_onto_token", "move_toward
 
 def load_params(path):
     """The mission sections of a parameter YAML file; ValueError names file and problem."""
+    return read_sections(path, PARAM_SECTIONS)
+
+
+def read_sections(path, sections):
+    """{section: mapping} of the named sections of a parameter YAML file ({} where absent);
+    ValueError names file and problem."""
     try:
         with open(path) as stream:
             data = yaml.safe_load(stream) or {}
@@ -48,10 +54,10 @@ def load_params(path):
         raise ValueError("%s: cannot read parameters: %s" % (path, error))
     if not isinstance(data, dict):
         raise ValueError("%s: expected a mapping of parameter sections" % path)
-    for section in PARAM_SECTIONS:
-        if not isinstance(data.get(section, {}), dict):
+    for section in sections:
+        if not isinstance(data.get(section) or {}, dict):
             raise ValueError("%s: section %r must be a mapping" % (path, section))
-    return dict((section, dict(data.get(section) or {})) for section in PARAM_SECTIONS)
+    return dict((section, dict(data.get(section) or {})) for section in sections)
 
 
 class MissionStep(object):
