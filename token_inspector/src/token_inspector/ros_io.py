@@ -77,7 +77,7 @@ class Senses(object):
         """The wall follower's Percepts of the latest scan."""
         scan = self.scan
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
-                                  scan.range_max, pose=self.evidence.pose(POSE_TF))
+                                  scan.range_max, pose=self.evidence.pose(POSE_TF), time=rospy.get_time())
 
     def on_scan(self, msg):
         self.scan = msg
