@@ -20,8 +20,11 @@ driving robot makes in a few seconds.
 robot has just come from (its own free space, though the scan cannot see the
 wall it touches); if they only turned (the footprint swung into a wall), the
 straight way that leaves more room to the scan's points (the touching wall's
-farther parts are in the scan). Then the other behaviours drive again, now
-with the wall in view.
+farther parts are in the scan); then the other behaviours drive again, now
+with the wall in view. Stuck again at the same place, it tries the next way
+out, farther. A robot wedged where no way out is free (closed loop: starts
+in pockets of a lab map barely larger than the footprint) still bumps again
+after each back-off, but never presses for longer than the window.
 """
 
 import math
