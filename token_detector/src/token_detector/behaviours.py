@@ -431,8 +431,8 @@ class RevisitSighting(Behaviour):
 
 
 def mapping_behaviours(wall_params, monitor, unstick=None):
-    """The first round trip: follow the left wall, find one when there is none; off a wall
-    the robot presses on (unstick: keyword arguments of Unstick)."""
+    """The first round trip: follow the left wall, find one when there is none, and back off
+    a wall the robot presses on (unstick: keyword arguments of Unstick)."""
     return [Unstick(**(unstick or {}))] + left_wall_behaviours(wall_params, monitor)
 
 
