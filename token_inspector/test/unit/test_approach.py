@@ -76,6 +76,18 @@ def test_after_max_failures_the_wall_follower_drives_alone():
         assert kinds(step(approach, now)) == [COMMAND]
 
 
+def test_a_wall_follower_that_does_not_move_the_robot_backs_off_and_says_so():
+    approach = failed(started(max_failures=1))
+    step(approach, 1.1)
+    warnings = []
+    for k in range(50):     # 5 s of commands, the pose standing still (a wall the scan cannot see)
+        orders = approach.step(1.2 + 0.1 * k, lambda: None, False,
+                               lambda: Percepts(sectors={"left": 0.3}, left_wall=WallPoint(0.3, math.pi / 2),
+                                                pose=(0.0, 0.0, 0.0), time=1.2 + 0.1 * k))
+        warnings += [order[1] for order in orders if order[0] == WARN]
+    assert warnings == ["token 4: the robot was told to move and did not; backing off"]
+
+
 def test_move_base_done_short_of_the_token_is_a_failure():
     approach = driving(started())
     approach.move_base_runner.on_result(True, 1.0)      # move_base says reached, the check says no
