@@ -36,7 +36,7 @@ from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.arbiter import Behaviour
 
-# m kept from scan points while backing off (as the phase 2 runners' recoveries keep).
+# m kept from scan points while backing off, and by the phase 2 runner's turns and escapes.
 RECOVERY_MARGIN = 0.015
 
 
@@ -165,8 +165,9 @@ class Unstick(Behaviour):
         command = next((c for c in ways if self._allowed(c, obstacles, None)), None)
         least = None
         if command is None:
-            command = max(ways, key=lambda c: self._clearance(c, obstacles))
-            least = self._clearance(command, obstacles) - 0.005
+            clearances = [self._clearance(c, obstacles) for c in ways]
+            best = clearances.index(max(clearances))
+            command, least = ways[best], clearances[best] - 0.005
         self.escape = (command, pose, percepts.time, 1.0 + min(self.retries, 2), least)
 
     def applicable(self, percepts):

@@ -49,7 +49,7 @@ from grid_navigation.planar import normalize_angle
 from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.arbiter import Arbiter, Behaviour
-from token_detector.unstick import Unstick
+from token_detector.unstick import RECOVERY_MARGIN, Unstick
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
                                            limit_command)
 
@@ -151,7 +151,6 @@ class MoveBaseRunner(object):
 
 
 ESCAPE_SPEED = 0.05   # m/s, straight ahead or back to get room when no wanted motion is safe
-RECOVERY_MARGIN = 0.015  # m kept from scan points by the recovery's turns and escapes
 
 
 class Target(object):
