@@ -5,6 +5,7 @@
   <arg name="output_dir" doc="Where the map and token_positions.json are written"/>
   <arg name="speed" default="5" doc="Simulation speed, multiple of real time (0: as fast as possible)"/>
   <arg name="seed" default="0" doc="Seed of the simulator's noise"/>
+  <arg name="faults" default="[]" doc="Faults the simulator injects, a YAML list (see labyrinth_sim simulation.launch)"/>
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 1 view"/>
   <arg name="skip_roundtrip" default="false" doc="Search for tokens at once, without the mapping round trip"/>
   <arg name="debug" default="false" doc="Log token_detector's active behaviour as it changes"/>
@@ -14,6 +15,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="faults" value="$(arg faults)"/>
   </include>
   <include file="$(find token_detector)/launch/custom_slam.launch">
     <arg name="robot_description" value="false"/>

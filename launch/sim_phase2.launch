@@ -11,6 +11,7 @@
   <arg name="strategy" default="shortest_tour" doc="Scheduler strategy: shortest_tour or the seed's nearest"/>
   <arg name="speed" default="5" doc="Simulation speed, multiple of real time (0: as fast as possible)"/>
   <arg name="seed" default="0" doc="Seed of the simulator's noise"/>
+  <arg name="faults" default="[]" doc="Faults the simulator injects, a YAML list (see labyrinth_sim simulation.launch)"/>
   <arg name="open_rviz" default="false" doc="Open rviz with the phase 2 view"/>
   <arg name="debug" default="false" doc="Show the inspector's debug messages"/>
   <arg name="shutdown_when_finished" default="true" doc="End the launch once the inspector printed Finished"/>
@@ -19,6 +20,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="faults" value="$(arg faults)"/>
   </include>
   <node if="$(arg teleport)" pkg="labyrinth_sim" type="sim_teleport" name="sim_teleport">
     <param name="x" value="$(arg start_x)"/>

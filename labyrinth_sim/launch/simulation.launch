@@ -8,6 +8,7 @@
   <arg name="lighting" default="0.0" doc="Camera lighting variation, 0 (even light) to 1 (strong gain and gradient)"/>
   <arg name="sensors" default="[odom, truth, scan, camera, pixy]" doc="Sensors to simulate, a YAML list"/>
   <arg name="publish_world_tf" default="false" doc="Publish the true sim_world -> odom transform (only without SLAM or localization, which own map -> odom)"/>
+  <arg name="faults" default="[]" doc="Faults to inject, a YAML list such as [{kind: lidar_silent, start: 30, duration: 5}] (kinds and their parameters: labyrinth_sim/faults.py); more at run time on /sim/fault"/>
   <arg name="open_rviz" default="false" doc="Open rviz with the simulator view"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -21,6 +22,7 @@
     <param name="odom_noise_std" value="$(arg odom_noise_std)"/>
     <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
+    <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
   </node>
 
   <node if="$(arg open_rviz)" pkg="rviz" type="rviz" name="rviz_simulation"

@@ -54,13 +54,17 @@ class Lidar(object):
 
     def __init__(self, world, noise=True, dropout_rate=0.0, seed=0,
                  mount=(MOUNT_X, MOUNT_Y, MOUNT_Z)):
-        self.world = world
         self.noise = noise
         self.dropout_rate = float(dropout_rate)
         self.mount = mount
         self.rng = np.random.RandomState(seed)
-        self._caster = SegmentCaster(world.segments)
         self.beam_angles = ANGLE_MIN + ANGLE_INCREMENT * np.arange(BEAM_COUNT)
+        self.set_world(world)
+
+    def set_world(self, world):
+        """Scan world from now on (its walls changed)."""
+        self.world = world
+        self._caster = SegmentCaster(world.segments)
 
     def sensor_pose(self, pose):
         """World (x, y, yaw) of the sensor for a base_footprint pose."""

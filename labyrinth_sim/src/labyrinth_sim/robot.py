@@ -124,7 +124,9 @@ class Robot(object):
 
     Attributes: ``pose`` (true x, y, yaw), ``linear``/``angular`` (true
     speeds), ``odom_pose`` and ``odom_twist`` (what odometry reports),
-    ``time`` (seconds of simulation time), ``bumps`` (steps that bumped).
+    ``time`` (seconds of simulation time), ``bumps`` (steps that bumped),
+    ``slip`` (the share of the wheels' travel the robot does not make: wheels
+    spinning on a smooth floor or against a wall).
     """
 
     def __init__(self, world, pose=None, drift=None):
@@ -139,6 +141,7 @@ class Robot(object):
         self.odom_twist = (0.0, 0.0)
         self.time = 0.0
         self.bumps = 0
+        self.slip = 0.0
         self._target = (0.0, 0.0)
         self._command_time = -math.inf
 
@@ -163,7 +166,7 @@ class Robot(object):
             self.linear = approach(self.linear, target[0], LINEAR_ACCEL * h)
             self.angular = approach(self.angular, target[1], ANGULAR_ACCEL * h)
             distance, rotation = self.linear * h, self.angular * h
-            fraction = self._move(distance, rotation)
+            fraction = self._move(distance * (1.0 - self.slip), rotation)
             if fraction < 1.0:
                 bumped = True
                 self.linear = self.angular = 0.0

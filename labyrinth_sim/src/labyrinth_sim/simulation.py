@@ -5,15 +5,23 @@ readings that fell due during it, each stamped with the simulation time.
 Every sensor keeps its own period on an ideal schedule (the next reading is
 due one period after the previous one was due, not after it was read), so
 30 Hz odometry stays 30 Hz on a 100 Hz tick.
+
+Faults (labyrinth_sim.faults) act inside the step: a silenced sensor's
+readings are not returned, a delayed one's come late, stalled wheels take no
+command.
 """
+
+import collections
 
 import numpy as np
 
 from labyrinth_sim.camera_model import CameraModel
 from labyrinth_sim.camera_render import CameraRenderer, encode_jpeg
+from labyrinth_sim.faults import FaultSchedule, parse_faults
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.robot import OdometryDrift, Robot
+from labyrinth_sim.world_loaders import resolve_world
 
 TICK = 0.01  # s; 100 Hz physics and /clock
 SENSOR_RATES = {   # Hz, as the real drivers publish
@@ -47,9 +55,10 @@ class Reading(object):
 
 class Simulation(object):
     def __init__(self, world, camera_grid_csv, seed=0, noise=True, sensors=ALL_SENSORS,
-                 lighting=0.0, odom_scale_std=0.005, odom_noise_std=0.002):
+                 lighting=0.0, odom_scale_std=0.005, odom_noise_std=0.002, faults=()):
         """noise=False makes every sensor and the odometry exact; the odom_* figures are
-        robot.OdometryDrift's (wheel scale error, noise per square root of metre)."""
+        robot.OdometryDrift's (wheel scale error, noise per square root of metre); faults:
+        labyrinth_sim.faults.Fault to inject (more with ``faults.add``)."""
         unknown = set(sensors) - set(ALL_SENSORS)
         if unknown:
             raise ValueError('unknown sensors %s (known: %s)' % (sorted(unknown), ', '.join(ALL_SENSORS)))
@@ -65,6 +74,9 @@ class Simulation(object):
         self.pixy = PixyModel()
         self.rng = np.random.RandomState(seed)
         self.next_due = dict((kind, 0.0) for kind in sensors)
+        self.faults = FaultSchedule(faults)
+        self.late = collections.deque()   # (release time, Reading) of delayed odometry
+        self.happened = []   # one-off faults carried out: (Fault, True if it could be)
 
     @property
     def time(self):
@@ -82,16 +94,47 @@ class Simulation(object):
         self.robot.pose = tuple(pose)
         return True
 
+    def add_wall(self, box):
+        """A wall box (cx, cy, w, h, yaw) stands in the world from now on; False if it would bury the robot."""
+        world = self.world.with_box(box)
+        if world.footprint_collides(*self.robot.pose):
+            return False
+        self.world = self.robot.world = world
+        self.lidar.set_world(world)
+        return True
+
     def step(self):
         """Advance one tick; return the readings due in it."""
+        faults, now = self.faults, self.robot.time
+        for fault in faults.due(now):
+            if fault.kind == 'kidnap':
+                self.happened.append((fault, self.teleport(fault.params['pose'])))
+            else:
+                self.happened.append((fault, self.add_wall(fault.params['box'])))
+        if faults.active('wheel_stall', now):
+            self.robot.command(0.0, 0.0)
+        slip = faults.active('odom_slip', now)
+        self.robot.slip = slip.params['fraction'] if slip else 0.0
         bumped = self.robot.step(TICK)
         now = self.robot.time
         readings = [Reading('bump', now, self.robot.pose)] if bumped else []
         # Half a tick of slack: the clock is a float sum of ticks.
         for kind, due in self.next_due.items():
             if due <= now + TICK / 2:
-                readings.append(Reading(kind, now, self.read(kind)))
+                if not faults.silenced(kind, now):
+                    readings.append(Reading(kind, now, self.read(kind)))
                 self.next_due[kind] = due + 1.0 / SENSOR_RATES[kind]
+        return self._delay_odometry(readings, now)
+
+    def _delay_odometry(self, readings, now):
+        delay = self.faults.active('tf_delay', now)
+        for reading in [r for r in readings if r.kind == 'odom'] if delay or self.late else []:
+            # In order: once the delay ends, what is queued still goes first.
+            release = max(now + (delay.params['delay'] if delay else 0.0), self.late[-1][0] if self.late else now)
+            self.late.append((release, reading))
+            readings.remove(reading)
+        while self.late and self.late[0][0] <= now + TICK / 2:
+            readings.append(self.late.popleft()[1])
         return readings
 
     def read(self, kind):
@@ -101,7 +144,28 @@ class Simulation(object):
         if kind == 'truth':
             return pose
         if kind == 'scan':
-            return self.lidar.scan(pose)
+            return self._faulty_scan(self.lidar.scan(pose))
         if kind == 'camera':
             return encode_jpeg(self.camera.render(self.world, pose), JPEG_QUALITY)
         return self.pixy.read(pose, self.world.tokens, self.rng)
+
+    def _faulty_scan(self, ranges):
+        now = self.robot.time
+        if self.faults.active('lidar_zero', now):
+            ranges[:] = 0.0
+        dropout = self.faults.active('lidar_dropout', now)
+        if dropout:
+            ranges[self.rng.random_sample(len(ranges)) < dropout.params['fraction']] = 0.0
+        return ranges
+
+
+def simulation_from_params(param, worlds_dir, camera_grid):
+    """The Simulation the simulator node's parameters describe; param(name, default) reads one.
+
+    Raises WorldError or ValueError when the world or a fault cannot be used.
+    """
+    return Simulation(
+        resolve_world(param('world', 'lab'), worlds_dir), param('camera_grid', camera_grid),
+        seed=int(param('seed', 0)), noise=bool(param('noise', True)), sensors=param('sensors', list(ALL_SENSORS)),
+        lighting=float(param('lighting', 0.0)), odom_scale_std=float(param('odom_scale_std', 0.005)),
+        odom_noise_std=float(param('odom_noise_std', 0.002)), faults=parse_faults(param('faults', []), 0.0))

@@ -304,6 +304,26 @@ class World(object):
             segments[:, i + 1] = y0 + s * cells[:, i] + c * cells[:, i + 1]
         return cls(name, segments, solid, origin, resolution, tokens, start, wall_height)
 
+    def with_box(self, box):
+        """This world with one more wall box (cx, cy, w, h, yaw); tokens and start kept."""
+        box = np.asarray(box, dtype=float).reshape(1, 5)
+        if self.boxes is not None:
+            world = World.from_boxes(self.name, np.concatenate([self.boxes, box]), self.tokens, self.start,
+                                     self.wall_height)
+        else:
+            # A grid world gets the box's cells: the lidar and the contact checks see the same wall.
+            rows, cols = np.indices(self._solid.shape)
+            x0, y0, yaw = self._raster_origin
+            c, s = math.cos(yaw), math.sin(yaw)
+            u, v = (cols + 0.5) * self._resolution, (rows + 0.5) * self._resolution
+            dx, dy = x0 + c * u - s * v - box[0, 0], y0 + s * u + c * v - box[0, 1]
+            cb, sb = math.cos(box[0, 4]), math.sin(box[0, 4])
+            inside = (np.abs(cb * dx + sb * dy) <= box[0, 2] / 2) & (np.abs(-sb * dx + cb * dy) <= box[0, 3] / 2)
+            world = World.from_grid(self.name, self._solid | inside, self._resolution, self._raster_origin,
+                                    self.tokens, self.start, self.wall_height)
+        world.warnings = list(self.warnings)
+        return world
+
     def _raster_cells(self, xs, ys):
         """(row, col) raster indices of world points (may be out of range)."""
         x0, y0, yaw = self._raster_origin

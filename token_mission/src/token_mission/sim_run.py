@@ -21,6 +21,7 @@ import time
 
 import numpy as np
 import rospkg
+import yaml
 
 from labyrinth_sim.world_loaders import resolve_world
 from map_files.map_io import MapError
@@ -138,11 +139,17 @@ class MissionError(Exception):
     """The mission cannot go on (an unknown world, phase 1 left no map or tokens)."""
 
 
+def fault_argument(faults):
+    """The launch argument of a list of fault mappings: YAML on one line."""
+    return yaml.safe_dump(list(faults), default_flow_style=True).strip()
+
+
 def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
-               debug=False):
+               debug=False, faults=()):
     """Phase 1 on world into output_dir (map, tokens, recording.json, phase1.log); a RunResult.
 
-    debug: token_detector logs its active behaviour as it changes.
+    debug: token_detector logs its active behaviour as it changes. faults: mappings for the
+    simulator's ~faults (labyrinth_sim.faults).
 
     The recording starts afresh: a stale run must not be mistaken for this one.
     """
@@ -153,13 +160,15 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
         os.remove(recording)
     return run_phase('phase1', 'sim_phase1.launch',
                      {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
-                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower()},
+                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower(),
+                      'faults': fault_argument(faults)},
                      output_dir, speed, timeout, progress)
 
 
-def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None):
+def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None, faults=()):
     """Phase 2 on phase 1's map and tokens in output_dir, kidnapped to start (x, y, yaw in the world).
 
+    faults: as run_phase1's, their start times counted from the launch (before the teleport).
     The scheduler marks found tokens in its token file, so it gets a copy
     (phase2_tokens.json); the run is added to recording.json as phase2.
     """
@@ -177,7 +186,8 @@ def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz
                      {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE), 'token_file': tokens,
                       'start_x': '%.3f' % start[0], 'start_y': '%.3f' % start[1], 'start_yaw': '%.3f' % start[2],
                       'seed': '%d' % seed, 'open_rviz': str(rviz).lower(),
-                      'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens'},
+                      'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
+                      'faults': fault_argument(faults)},
                      output_dir, speed, timeout, progress)
 
 
