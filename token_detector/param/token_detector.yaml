@@ -111,3 +111,13 @@ unstick:
   turn_speed: 0.5
   max_time: 4.0
   retry_distance: 0.3
+
+# Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
+# for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
+# stopped), and drives on when they are back; camera and Pixy silences are only reported.
+input_watch:
+  scan_timeout: 1.0
+  pose_timeout: 0.5
+  camera_timeout: 2.0
+  pixy_timeout: 1.0
+  min_scan_returns: 10

@@ -77,5 +77,16 @@ unstick:
 token_extent: 0.03
 pixy_match: 0.10              # m, Pixy view centre within this of the goal = the goal token
 pixy_forward: 0.09            # m, Pixy view centre ahead of base_footprint
-max_pose_age: 0.2             # s; an older pose_tf (or move_base feedback) judges no visit
+max_pose_age: 0.2             # s; a pose further from a Pixy sighting judges no visit by it
+max_evidence_age: 1.0         # s; older poses and sightings judge no visit (late odometry is judged)
 pixy_signature: 1             # colour signature the token was trained as
+
+# Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
+# for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
+# stopped), and drives on when they are back; camera and Pixy silences are only reported.
+input_watch:
+  scan_timeout: 1.0
+  pose_timeout: 0.5
+  camera_timeout: 2.0
+  pixy_timeout: 1.0
+  min_scan_returns: 10

@@ -19,11 +19,18 @@ base_global_planner: global_planner/GlobalPlanner   # (seed)
 #   angle has gaps, and DWA's distances to the path and its goal leak through them.
 # - DWA scores a point forward_point_distance ahead of each trajectory (TurtleBot3: 0.325 m);
 #   facing a 5 cm wall that point lies beyond it, on the far side where the path goes on.
+# - transform_tolerance (TurtleBot3: 0.5 s): how old the robot's pose in tf may be. The odometry
+#   from a robot whose clock lags the remote PC's looks that much older (the seed's "Costmap2DROS
+#   transform timeout"; its fix is to synchronise the clocks with NTP); with 0.5 s move_base never
+#   started on a 0.5 s lag (tf_delay fault, phase2_tf_delay.test). 1.0 s lets it drive on a lag
+#   below about 0.9 s and still stops it on a robot whose tf has stopped.
 global_costmap:
+  transform_tolerance: 1.0       # TurtleBot3: 0.5
   inflation_radius: 0.5          # (seed)
   cost_scaling_factor: 20.0      # (seed: 80)
   footprint: [[-0.087, -0.057], [-0.087, 0.057], [0.025, 0.092], [0.025, -0.092]]   # (seed)
 local_costmap:
+  transform_tolerance: 1.0       # TurtleBot3: 0.5
   inflation_radius: 1.0          # (seed)
   cost_scaling_factor: 40.0      # (seed)
   footprint: [[-0.087, -0.057], [-0.087, 0.057], [0.025, 0.092], [0.025, -0.092]]   # (seed)

@@ -110,6 +110,12 @@ class TokenMission(object):
         """Map (x, y) of the search's last token crossing, or None."""
         return self._search_behaviour(CaptureToken).crossing
 
+    def pause(self):
+        """The robot stands still (an input it drives on is missing): no behaviour drives, none counts it stuck."""
+        self.mapping.stop()
+        self.search.stop()
+        self.command = None
+
     def step(self, percepts):
         percepts.command = self.command
         step = self._step(percepts)

@@ -32,6 +32,18 @@ def fatal(message, *args):
     sys.exit(1)
 
 
+def standing_blind(inputs, node):
+    """Look at inputs (an input_watch.InputWatch) now and log what it finds; True while the robot must stand."""
+    verdict = inputs.check(rospy.get_time())
+    if verdict.blind is not None:
+        rospy.logwarn_throttle(5.0, '%s: %s; standing still until it is back' % (node, verdict.blind))
+    if verdict.degraded is not None:
+        rospy.logwarn_throttle(30.0, '%s: %s; driving on without it' % (node, verdict.degraded))
+    if verdict.resumed is not None:
+        rospy.loginfo('%s: inputs back after %.1f s; driving on', node, verdict.resumed)
+    return verdict.blind is not None
+
+
 def writable_directory(path):
     """path, created if needed, once a file could be written there; else the node stops with the reason."""
     try:
@@ -48,11 +60,12 @@ class Senses(object):
     """The node's inputs: ``scan``, ``pose_tf``, the Raspberry Pi camera, the Pixy and the SLAM ``map``.
 
     camera: a RaspicamDetector; pixy: a PixycamDetector (fed every message:
-    its debounce needs the empty ones too).
+    its debounce needs the empty ones too); inputs: an input_watch.RobotInputs,
+    told of every message.
     """
 
-    def __init__(self, camera, pixy):
-        self.camera, self.pixy = camera, pixy
+    def __init__(self, camera, pixy, inputs):
+        self.camera, self.pixy, self.inputs = camera, pixy, inputs
         self.scan = self.map_pose = self.map_msg = self.map = None
         self.poses = PoseHistory()
         self.pixy_points = []
@@ -67,9 +80,19 @@ class Senses(object):
         rospy.Subscriber('map', numpy_msg(OccupancyGrid), self.on_map, queue_size=1)
 
     def on_scan(self, msg):
-        self.scan = msg
+        if self.inputs.heard_scan(rospy.get_time(), msg.ranges, msg.range_min, msg.range_max):
+            self.scan = msg
+
+    def ready(self):
+        """May the robot drive? Not before the first scan and map, nor while a needed input is missing."""
+        if self.scan is None or self.map_msg is None:
+            rospy.loginfo_throttle(10.0, 'token_detector: waiting for %s and the first map on %s',
+                                   rospy.resolve_name('scan'), rospy.resolve_name('map'))
+            return False
+        return not standing_blind(self.inputs, 'token_detector')
 
     def on_pose(self, msg):
+        self.inputs.heard('pose_tf', rospy.get_time())
         self.map_pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
         self.poses.add(msg.header.stamp.to_sec(), self.map_pose)
 
@@ -82,9 +105,11 @@ class Senses(object):
         if detections is None:
             rospy.logwarn_throttle(5.0, 'token_detector: skipping a corrupt camera frame (%d bytes)', len(msg.data))
             return
+        self.inputs.heard('camera', rospy.get_time())
         self.detections, self.detections_stamp = detections, msg.header.stamp
 
     def on_pixy(self, msg):
+        self.inputs.heard('pixy', rospy.get_time())
         self.pixy.update(blocks_of(msg))
         last = self.pixy.last_block
         # Placed where the robot was when the Pixy saw it (the driver stamps every message with blocks).

@@ -65,6 +65,17 @@ def test_a_crossing_the_registry_knows_is_reported_and_not_counted():
     assert mission.crossing() == pytest.approx((0.09, 0.0))
 
 
+def test_a_pause_takes_the_drive_from_every_behaviour_and_forgets_the_last_command():
+    mission = TokenMission(1, TokenRegistry())
+    mission.step(along_wall((0.0, 0.0, 0.0)))
+    assert mission.mapping.active is not None and mission.command is not None
+    mission.pause()
+    assert mission.mapping.active is None and mission.search.active is None
+    resumed = along_wall((0.0, 0.0, 0.0))
+    mission.step(resumed)
+    assert resumed.command is None, "the stuck watch must not take the standstill for a robot that did not obey"
+
+
 def test_num_tokens_must_be_positive():
     with pytest.raises(ValueError):
         TokenMission(0, TokenRegistry())

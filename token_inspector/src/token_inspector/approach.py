@@ -7,6 +7,8 @@ returns the orders the node carries out, in order:
 - ``(VISITED, evidence)``: the robot stands on the token (stop, end the goal);
 - ``(RELOCALIZE,)``: the scans stopped fitting the map, localize again and
   ``restart``;
+- while the robot is blind (an input it drives on is missing): ``(END_GOAL,)``
+  once and a standstill; move_base gets the goal again when it sees again;
 - ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action;
 - ``(COMMAND, linear, angular)``: cmd_vel from the wall follower;
 - ``(WARN, text)``, ``(DEBUG, text)``: log lines.
@@ -54,6 +56,7 @@ class TokenApproach(object):
         self.name = self.goal = self.target = None
         self.backup = False     # the wall follower drives from now on
         self.last = None        # the runner's previous decision
+        self.blind = False      # standing still until the inputs are back
 
     def start(self, name, goal, target):
         self.name, self.goal, self.target = name, goal, target
@@ -64,14 +67,22 @@ class TokenApproach(object):
         self.move_base_runner.start(self.target)
         self.backup, self.last = False, None
 
-    def step(self, now, on_token, lost, percepts):
+    def step(self, now, on_token, lost, percepts, blind=False):
         """The orders of this control step.
 
         on_token(): (how, stamp) when the robot stands on the token, else
         None; asked after the runner's step, so that a REACHED from feedback
         finds that feedback's pose already stored. lost: the lost check's
-        verdict. percepts(): the wall follower's Percepts.
+        verdict. percepts(): the wall follower's Percepts. blind: an input
+        the robot drives on is missing.
         """
+        if blind or self.blind:
+            orders = [] if self.blind else [(END_GOAL,)]
+            self.blind = blind
+            if blind:
+                return orders + [(COMMAND, 0.0, 0.0)]
+            if not self.backup:
+                self.restart()
         runner = self.move_base_runner
         action = runner.step(now)
         evidence = on_token()

@@ -23,8 +23,10 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
 from token_detector.move_base_goals import move_base_goal
+from token_detector.input_watch import RobotInputs
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import blocks_of
+from token_detector.ros_io import standing_blind
 from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
 from token_inspector.localizer import estimate_from_covariance
@@ -53,11 +55,14 @@ class Senses(object):
     used, and one dropped under load would leave that estimate unchecked);
     ``pose_tf`` and the Pixy on ``my_pixy/block_data`` to the visit
     evidence; each ``map`` becomes the judge's scan agreement and the free
-    space the approach points are taken from.
+    space the approach points are taken from. A token_detector.input_watch.RobotInputs
+    of the input_watch parameters hears of every scan, pose and Pixy
+    message; a scan it finds unusable goes nowhere else.
     """
 
-    def __init__(self, judge, evidence, pixy, agreement_tolerance, robot_radius, snap_radius):
+    def __init__(self, judge, evidence, pixy, input_watch, agreement_tolerance, robot_radius, snap_radius):
         self.judge, self.evidence, self.pixy = judge, evidence, pixy
+        self.inputs = RobotInputs(**input_watch)
         self.agreement_tolerance = agreement_tolerance
         self.robot_radius, self.snap_radius = robot_radius, snap_radius
         self.scan = None
@@ -79,7 +84,13 @@ class Senses(object):
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
                                   scan.range_max, pose=self.evidence.pose(POSE_TF), time=rospy.get_time())
 
+    def blind(self):
+        """True while an input the robot drives on is missing (logged)."""
+        return standing_blind(self.inputs, "inspector")
+
     def on_scan(self, msg):
+        if not self.inputs.heard_scan(rospy.get_time(), msg.ranges, msg.range_min, msg.range_max):
+            return
         self.scan = msg
         self.log_verdict(self.judge.on_scan(scan_from_msg(msg)))
 
@@ -93,13 +104,15 @@ class Senses(object):
             rospy.loginfo_throttle(LOG_PERIOD, "inspector: %s; driving on" % why)
 
     def on_pose(self, msg):
+        self.inputs.heard("pose_tf", rospy.get_time())
         pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
         self.evidence.add_pose(POSE_TF, msg.header.stamp.to_sec(), pose)
 
     def on_pixy(self, msg):
+        self.inputs.heard("pixy", rospy.get_time())
         self.pixy.update(blocks_of(msg))
         if self.pixy.last_block is not None:
-            self.evidence.sighting = msg.header.stamp.to_sec()
+            self.evidence.add_sighting(msg.header.stamp.to_sec())
 
     def on_map(self, msg):
         try:

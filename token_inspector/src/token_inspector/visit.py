@@ -14,14 +14,19 @@ Both use the localized pose in the map frame, as the token positions do,
 and only one of the right time: pose_tf has come up to a second late
 (amcl's map -> odom lagging on a busy machine), and with the yaw a radian
 behind in a turn on the spot the Pixy's view point was put on the goal
-while the Pixy saw the neighbouring token the robot was leaving. The base
-check takes a pose at most ``max_pose_age`` old; a Pixy sighting is
-judged with the pose stamped nearest the sighting (token_detector's
-``PoseHistory``), at
-most ``max_pose_age`` from it.
+while the Pixy saw the neighbouring token the robot was leaving. A Pixy
+sighting is judged with the pose stamped nearest the sighting (token_detector's
+``PoseHistory``), at most ``max_pose_age`` from it.
+
+Evidence may come late: odometry from a robot whose clock lags the remote
+PC's (or from a loaded link) arrives half a second after its stamp, and the
+pose of a sighting only then. So evidence up to ``max_evidence_age`` old is
+judged, each piece with the pose of its own time: the robot stood on the
+token at that time, however late the inspector learns it.
 """
 
 import math
+from collections import deque
 
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.pose_history import PoseHistory
@@ -29,6 +34,8 @@ from token_detector.pose_history import PoseHistory
 TOKEN_HALF_SIZE = 0.05   # m, half the side of a 10 x 10 cm token
 PIXY_MATCH = 0.10        # m, Pixy view centre to token centre for "this token"
 MAX_POSE_AGE = 0.2       # s; at 2.84 rad/s an older pose's Pixy view point is 5 cm off
+MAX_EVIDENCE_AGE = 1.0   # s; a pose stamped before this tells nothing new of where the robot is
+SIGHTINGS_KEPT = 100     # the Pixy's 50 Hz messages over two seconds
 
 
 def pixy_point(pose, forward=PIXY_FORWARD):
@@ -48,22 +55,25 @@ class VisitCheck(object):
     pixy_match: Pixy-view-to-centre distance within which a Pixy sighting is
         taken to be the goal token.
     pixy_forward: Pixy view centre ahead of base_footprint (m).
-    max_pose_age: a pose older than this (s) tells nothing.
+    max_pose_age: a pose further than this (s) from a sighting tells nothing of it.
+    max_evidence_age: older evidence (s; poses, sightings) tells nothing.
     """
 
     def __init__(self, extent=TOKEN_HALF_SIZE, pixy_match=PIXY_MATCH, pixy_forward=PIXY_FORWARD,
-                 max_pose_age=MAX_POSE_AGE):
+                 max_pose_age=MAX_POSE_AGE, max_evidence_age=MAX_EVIDENCE_AGE):
         self.extent = float(extent)
         self.pixy_match = float(pixy_match)
         self.pixy_forward = float(pixy_forward)
         self.max_pose_age = float(max_pose_age)
+        self.max_evidence_age = float(max_evidence_age)
 
     def reason(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         """'pixy' or 'base' when the robot stands on the token, else None.
 
-        pose_age: s since the pose was the robot's (now minus its stamp).
+        pose_age: s between the pose's time and the sighting's (pixy_on_token),
+        or its age; up to max_pose_age, resp. max_evidence_age, count.
         """
-        if pose is None or pose_age > self.max_pose_age:
+        if pose is None or pose_age > (self.max_pose_age if pixy_on_token else self.max_evidence_age):
             return None
         if pixy_on_token and base_on_token(pixy_point(pose, self.pixy_forward), token_xy,
                                            self.pixy_match):
@@ -72,19 +82,21 @@ class VisitCheck(object):
             return "base"
         return None
 
-    def judge(self, token_xy, now, sighting, history, latest):
-        """(how, stamp) when the robot stands on the token at time now (s), else None.
+    def judge(self, token_xy, now, sightings, history, latest):
+        """(how, stamp) when the robot stood on the token, as known at time now (s), else None.
 
         how is 'pixy' or 'base'; stamp (s) is the time of the evidence: the
         sighting's, or the pose's that puts the base on the token.
 
-        sighting: stamp of the latest Pixy message that saw a token (None:
-            none yet); it counts while at most max_pose_age old, judged with
-            the pose history stamped nearest it.
+        sightings: stamps of the Pixy messages that saw a token, oldest first;
+            each counts while at most max_evidence_age old, judged with the
+            pose history stamped nearest it.
         history: a token_detector.pose_history.PoseHistory.
         latest: (pose, stamp) of each pose source's newest pose, for the base.
         """
-        if sighting is not None and now - sighting <= self.max_pose_age:
+        for sighting in reversed(sightings):
+            if now - sighting > self.max_evidence_age:
+                break
             found = history.near(sighting)
             if found is not None and self.reason(found[1], token_xy, True, abs(found[0] - sighting)):
                 return "pixy", sighting
@@ -102,14 +114,17 @@ class Evidence(object):
 
     Each pose source (the inspector's: pose_tf and move_base's feedback)
     keeps its newest (pose, stamp) for the base check, and every pose goes
-    into one PoseHistory for the Pixy's sightings; sighting is the stamp of
-    the latest Pixy message that saw a token.
+    into one PoseHistory for the Pixy's sightings; sightings holds the stamps
+    of the latest Pixy messages that saw a token (``add_sighting``).
     """
 
     def __init__(self, sources):
         self.history = PoseHistory()
         self.latest = dict((source, (None, None)) for source in sources)
-        self.sighting = None
+        self.sightings = deque(maxlen=SIGHTINGS_KEPT)
+
+    def add_sighting(self, stamp):
+        self.sightings.append(float(stamp))
 
     def add_pose(self, source, stamp, pose):
         self.latest[source] = (pose, float(stamp))
@@ -124,4 +139,4 @@ class Evidence(object):
 
     def judge(self, check, token_xy, now):
         """check.judge (a VisitCheck) on this evidence: (how, stamp) or None."""
-        return check.judge(token_xy, now, self.sighting, self.history, list(self.latest.values()))
+        return check.judge(token_xy, now, self.sightings, self.history, list(self.latest.values()))

@@ -21,8 +21,8 @@ def started(max_failures=3, recovery_time=12.0):
     return approach
 
 
-def step(approach, now, on_token=None, lost=False):
-    return approach.step(now, lambda: on_token, lost, beside_a_wall)
+def step(approach, now, on_token=None, lost=False, blind=False):
+    return approach.step(now, lambda: on_token, lost, beside_a_wall, blind)
 
 
 def driving(approach):
@@ -86,6 +86,21 @@ def test_a_wall_follower_that_does_not_move_the_robot_backs_off_and_says_so():
                                                 pose=(0.0, 0.0, 0.0), time=1.2 + 0.1 * k))
         warnings += [order[1] for order in orders if order[0] == WARN]
     assert warnings == ["token 4: the robot was told to move and did not; backing off"]
+
+
+def test_a_blind_robot_ends_the_goal_stands_still_and_sends_it_again_when_it_sees():
+    approach = driving(started())
+    assert step(approach, 0.1, blind=True) == [(END_GOAL,), (COMMAND, 0.0, 0.0)]
+    assert step(approach, 0.2, on_token=("pixy", 0.15), blind=True) == [(COMMAND, 0.0, 0.0)], \
+        "nothing is judged while blind"
+    assert (SEND_GOAL, TARGET) in step(approach, 5.0)
+
+
+def test_a_blind_robot_on_the_wall_follower_alone_keeps_it():
+    approach = failed(started(max_failures=1))
+    assert kinds(step(approach, 1.1)) == [WARN, END_GOAL]
+    step(approach, 1.2, blind=True)
+    assert kinds(step(approach, 5.0)) == [COMMAND], "the wall follower drives on, move_base stays out"
 
 
 def test_move_base_done_short_of_the_token_is_a_failure():

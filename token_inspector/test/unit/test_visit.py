@@ -43,12 +43,14 @@ def test_unknown_pose_is_never_a_visit():
 
 
 def test_a_stale_pose_is_never_a_visit():
-    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2)
-    # Pixy sighting, the view point on the goal by a pose 0.5 s old (in a turn on the spot its
+    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2, max_evidence_age=1.0)
+    # Pixy sighting, the view point on the goal by a pose 0.5 s from it (in a turn on the spot its
     # yaw was a radian behind and the Pixy saw the token the robot was leaving): no visit.
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.5) is None
-    assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=0.5) is None
     assert check.reason((0.91, 1.0, 0.0), (1.0, 1.0), pixy_on_token=True, pose_age=0.1) == "pixy"
+    # The base on the token by a pose that came late: the robot stood there at its stamp.
+    assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=0.5) == "base"
+    assert check.reason((1.0, 1.0, 0.0), (1.0, 1.0), pixy_on_token=False, pose_age=1.5) is None
 
 
 def test_a_sighting_is_judged_with_the_pose_of_its_time():
@@ -61,11 +63,25 @@ def test_a_sighting_is_judged_with_the_pose_of_its_time():
     history.add(16.6, late_pose_tf)
     history.add(17.15, (0.736, -0.069, -0.48))  # move_base feedback, the pose of the sighting
     assert math.hypot(*[a - b for a, b in zip(pixy_point(late_pose_tf), goal)]) < 0.10
-    assert check.judge(goal, 17.2, 17.17, history, [(late_pose_tf, 17.17)]) is None
-    # Facing the goal at the sighting: a visit; an old sighting is none.
+    assert check.judge(goal, 17.2, [17.17], history, [(late_pose_tf, 17.17)]) is None
+    # Facing the goal at the sighting: a visit, also once its pose came late; an old sighting is none.
     history.add(17.18, (0.80, 0.02, math.atan2(0.065, 0.05)))
-    assert check.judge(goal, 17.25, 17.18, history, []) == ("pixy", 17.18)
-    assert check.judge(goal, 17.5, 17.18, history, []) is None
+    assert check.judge(goal, 17.25, [17.17, 17.18], history, []) == ("pixy", 17.18)
+    assert check.judge(goal, 17.7, [17.17, 17.18], history, []) == ("pixy", 17.18)
+    assert check.judge(goal, 18.5, [17.17, 17.18], history, []) is None
+
+
+def test_a_sighting_waits_for_the_pose_of_its_time():
+    # Odometry 0.5 s late (the robot's clock lags): the Pixy sees the token at 10.0 s, the pose of
+    # 10.0 s arrives at 10.5 s; the sightings since are of poses not yet known.
+    check = VisitCheck(pixy_forward=0.09, max_pose_age=0.2, max_evidence_age=1.0)
+    goal, history = (1.0, 1.0), PoseHistory()
+    history.add(9.5, (0.5, 1.0, 0.0))
+    sightings = [10.0, 10.2, 10.4]
+    assert check.judge(goal, 10.4, sightings, history, []) is None
+    history.add(10.0, (0.91, 1.0, 0.0))
+    # The newest sighting within max_pose_age of a pose now known.
+    assert check.judge(goal, 10.5, sightings + [10.5], history, []) == ("pixy", 10.2)
 
 
 def test_evidence_judges_with_each_sources_newest_pose_and_forgets_a_source():
@@ -79,5 +95,5 @@ def test_evidence_judges_with_each_sources_newest_pose_and_forgets_a_source():
     assert evidence.pose("feedback") is None
     assert evidence.judge(check, goal, 5.15) is None
     # The Pixy's sighting is judged with the pose of its time, whichever source gave it.
-    evidence.sighting = 5.1
+    evidence.add_sighting(5.1)
     assert evidence.judge(check, (1.1, 1.0), 5.15) == ("pixy", 5.1)
