@@ -2,8 +2,9 @@
 """Rostest: phase 2 from a random kidnapped start, judged by the simulator's truth.
 
 Teleports the robot, then starts scheduler_server (on a temporary copy of
-the token file) and the inspector. Kills the scheduler after the second
-visited token and starts it again. Checks: the localized estimate within
+the token file) and the inspector. Kills ``~restart`` (scheduler_server or
+inspector) after the second visited token, once the inspector drives to the
+next, and starts it again (a restarted inspector localizes anew). Checks: the localized estimate within
 5 cm of the truth, every token reported visited exactly once with the true
 robot standing on it, Finished logged, no bump, no error logged by the
 inspector. ``~seed`` picks the start pose (-1: a new one every run; the
@@ -31,7 +32,8 @@ from map_files.token_file import read_tokens
 from token_mission import sim_runs
 
 TIME_LIMIT = 400.0          # sim s for the whole phase
-RESTART_AFTER = 2           # visited tokens before the scheduler is killed
+RESTART_AFTER = 2           # visited tokens before the node is killed
+RESTART_DELAY = 3.0         # s on the way to the next token before the kill
 POSITION_TOLERANCE = 0.05   # m, localized estimate vs truth
 
 
@@ -62,8 +64,8 @@ class Phase2(unittest.TestCase):
                                                     default_namespace="/inspector"):
             rosparam.upload_params(namespace, params)
         rospy.set_param("/inspector/shutdown_when_finished", True)
-        self.launch.launch(roslaunch.core.Node("token_inspector", "inspector", name="inspector",
-                                               output="screen"))
+        return self.launch.launch(roslaunch.core.Node("token_inspector", "inspector", name="inspector",
+                                                      output="screen"))
 
     def test_phase2(self):
         world = load_world(self.map, tokens_path=self.tokens)
@@ -95,15 +97,18 @@ class Phase2(unittest.TestCase):
             rospy.sleep(0.05)
         record.bumps = 0   # contacts before the teleport are not the mission's
 
-        scheduler = self.start_scheduler()
-        self.start_inspector()
-        restarted = False
+        starts = {"scheduler_server": self.start_scheduler, "inspector": self.start_inspector}
+        restart = rospy.get_param("~restart", "scheduler_server")
+        processes = dict((name, start()) for name, start in starts.items())
+        restarted, kill_at = False, None
         deadline = rospy.get_time() + TIME_LIMIT
         while record.finished is None and rospy.get_time() < deadline and not rospy.is_shutdown():
-            if not restarted and len(record.visited) >= RESTART_AFTER:
-                scheduler.stop()
+            if kill_at is None and len(record.visited) >= RESTART_AFTER and record.heading_for_next():
+                kill_at = rospy.get_time() + RESTART_DELAY
+            if not restarted and kill_at is not None and rospy.get_time() >= kill_at:
+                processes[restart].stop()
                 rospy.sleep(2.0)
-                self.start_scheduler()
+                processes[restart] = starts[restart]()
                 restarted = True
             rospy.sleep(0.1)
 
@@ -114,7 +119,7 @@ class Phase2(unittest.TestCase):
               % (record.localized[0] - record.started, error, np.degrees(yaw_error),
                  [name for _, name in record.visited], record.bumps))
         self.assertLess(error, POSITION_TOLERANCE, "seed %d" % self.seed)
-        self.assertTrue(restarted, "the tour ended before the scheduler restart (seed %d)" % self.seed)
+        self.assertTrue(restarted, "the tour ended before the %s restart (seed %d)" % (restart, self.seed))
         self.assertIsNotNone(record.finished, "no Finished (seed %d)" % self.seed)
         names = [name for _, name in record.visited]
         self.assertEqual(sorted(names), sorted(positions), "each token exactly once (seed %d)"

@@ -67,6 +67,7 @@ DISPLACEMENT_YAW_STEP = 0.01     # rad
 LOCALIZED = re.compile(r"inspector: localized at \((\S+), (\S+), (\S+)\) at t=(\S+) s")
 ON_TOKEN = re.compile(r"inspector: on token (\d+) \(\w+ at t=(\S+) s\)")
 VISITED = re.compile(r"inspector: token (\d+) visited")
+NEXT_TOKEN = re.compile(r"inspector: next token (\d+) at")
 
 
 def map_distances(map_yaml, token_file):
@@ -250,6 +251,7 @@ class RunRecord(object):
         self.started = None    # stamp of the first truth sample
         self.on_token = []     # (stamp of the evidence, name)
         self.visited = []      # (stamp, name)
+        self.goals = []        # (stamp, name) of each token the scheduler gave
         self.finished = None
         self.bumps = 0
 
@@ -272,8 +274,15 @@ class RunRecord(object):
         match = VISITED.search(text)
         if match:
             self.visited.append((stamp, int(match.group(1))))
+        match = NEXT_TOKEN.search(text)
+        if match:
+            self.goals.append((stamp, int(match.group(1))))
         if text.strip() == "Finished" and self.finished is None:
             self.finished = stamp
+
+    def heading_for_next(self):
+        """Has the scheduler given a goal since the last visit (and so heard of that visit)?"""
+        return bool(self.goals) and (not self.visited or self.goals[-1][0] >= self.visited[-1][0])
 
     def true_pose_at(self, stamp):
         """The true pose (map frame) sampled nearest to stamp."""

@@ -138,3 +138,14 @@ def test_an_estimate_is_judged_against_the_map_when_given_its_displacement():
     record.add_log(5.0, "inspector: localized at (0.830, 0.000, 0.000) at t=4.000 s after 4.0 s")
     assert record.localization_error()[0] == pytest.approx(0.03)
     assert record.localization_error(Displacement())[0] == pytest.approx(0.0)
+
+
+def test_the_record_knows_when_the_scheduler_has_heard_of_the_last_visit():
+    record = RunRecord()
+    assert not record.heading_for_next()
+    record.add_log(1.0, "inspector: next token 4 at (1.00, 2.00)")
+    assert record.heading_for_next()
+    record.add_log(9.0, "inspector: token 4 visited (1 so far)")
+    assert not record.heading_for_next(), "the visit is reported with the next request"
+    record.add_log(9.1, "inspector: next token 2 at (0.50, 2.00)")
+    assert record.heading_for_next() and record.goals == [(1.0, 4), (9.1, 2)]
