@@ -35,6 +35,7 @@ from labyrinth_sim.world_map import world_occupancy_map
 from map_files.map_io import centred_origin, load_map, save_map
 from map_files.token_file import Token, write_tokens
 from token_mission import sim_runs
+from token_mission.evaluation import longest_press
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 LAB_MAPS = [os.path.join(ROOT, "maps", "lab", name, "saved-map.yaml")
@@ -77,9 +78,10 @@ def world_files(name, workdir, phase1_out=None):
 
 
 def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, port, workdir, time_limit,
-             log=None, record=None):
+             log=None, record=None, faults="[]"):
     """One run's figures; log: a file for the launch's output (None: discarded); record: a file
-    for the run's amcl_pose, scan and truth messages (None: not kept)."""
+    for the run's amcl_pose, scan and truth messages (None: not kept); faults: the simulator's
+    (a YAML list, labyrinth_sim.faults; sim time from the launch)."""
     copy = os.path.join(workdir, "tokens_%s.json" % strategy)
     shutil.copyfile(tokens, copy)
     result = os.path.join(workdir, "result_%s.json" % strategy)
@@ -89,7 +91,7 @@ def run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy, speed, 
         ["roslaunch", "-p", str(port), os.path.join(ROOT, "launch", "sim_phase2.launch"),
          "world:=" + world_arg, "map_file:=" + map_yaml, "token_file:=" + copy,
          "start_x:=%r" % start[0], "start_y:=%r" % start[1], "start_yaw:=%r" % start[2],
-         "strategy:=" + strategy, "speed:=%s" % speed],
+         "strategy:=" + strategy, "speed:=%s" % speed, "faults:=" + faults],
         env=env, stdout=output, stderr=subprocess.STDOUT)
     try:
         subprocess.run([sys.executable, os.path.realpath(__file__), "--monitor", result,
@@ -151,6 +153,7 @@ def monitor(args):
             not record.truth or record.truth[-1][0] - record.started < args.time_limit):
         time.sleep(0.2)
     figures = {"finished": record.finished is not None, "bumps": record.bumps, "bumps_at": bumps_at,
+               "longest_press": longest_press([t for t, _, _ in bumps_at]),
                "visited": sorted(name for _, name in record.visited),
                "tokens": sorted(distances.positions)}
     if record.localized is not None:
@@ -185,10 +188,11 @@ def summary(results):
         values = [r[key] for r in results if key in r]
         return np.mean(values) if values else math.nan
     return ("localized %d/%d (%.1f s; %d against the map), all visited + Finished %d/%d, "
-            "tour %.1f s, driven/optimal median %.3f (max %.3f), bumps %d"
+            "tour %.1f s, driven/optimal median %.3f (max %.3f), bumps %d, longest press %.1f s"
             % (len(ok), len(results), mean("localization_time"), len(ok_on_map), len(done),
                len(results), mean("tour_time"), np.median(ratios) if ratios else math.nan,
-               max(ratios) if ratios else math.nan, sum(r["bumps"] for r in results)))
+               max(ratios) if ratios else math.nan, sum(r["bumps"] for r in results),
+               max(r["longest_press"] for r in results)))
 
 
 def main():
@@ -202,6 +206,8 @@ def main():
     parser.add_argument("--seed", type=int, default=0, help="seed of the start poses")
     parser.add_argument("--port", type=int, default=11680, help="port of the runs' ROS master")
     parser.add_argument("--time-limit", type=float, default=900.0, help="sim s per run")
+    parser.add_argument("--faults", default="[]", help="faults for the simulator, a YAML list "
+                        "(labyrinth_sim.faults), e.g. \"[{kind: lidar_silent, start: 60, duration: 5}]\"")
     parser.add_argument("--monitor", help=argparse.SUPPRESS)
     parser.add_argument("--map", help=argparse.SUPPRESS)
     parser.add_argument("--tokens", help=argparse.SUPPRESS)
@@ -234,7 +240,7 @@ def main():
                     log = args.logs and os.path.join(args.logs, stem + ".log")
                     record = args.record and os.path.join(args.record, stem + ".json")
                     result = run_once(world_arg, map_yaml, tokens, map_in_world, start, strategy,
-                                      args.speed, args.port, workdir, args.time_limit, log, record)
+                                      args.speed, args.port, workdir, args.time_limit, log, record, args.faults)
                     result["start"] = start   # in the world frame, to repeat the run
                     results[strategy].append(result)
                     print("%s run %d %s: %s" % (world.name, run, strategy, json.dumps(result)), flush=True)

@@ -26,9 +26,9 @@ from token_detector.percepts import percepts_from_scan
 from token_detector.unstick import Unstick
 from token_detector.wall_following import left_wall_behaviours
 from token_inspector.runners import phase2_wall_params
+from token_mission.evaluation import longest_press
 
 CONTROL_PERIOD = 0.1    # s, the inspector's control_rate
-PRESS_BREAK = 0.2       # s without a bump tick that ends a press
 
 
 def starts_near_walls(world, count, gap, rng):
@@ -49,17 +49,13 @@ def run(world, grid, start, duration, unstick):
     behaviours = left_wall_behaviours(phase2_wall_params())
     arbiter = Arbiter(([Unstick()] if unstick else []) + behaviours)
     scan, command, next_control = None, None, 0.0
-    presses, bumps = [], 0
+    contacts = []
     while sim.time < duration:
         for reading in sim.step():
             if reading.kind == "scan":
                 scan = reading.data
             elif reading.kind == "bump":
-                bumps += 1
-                if presses and reading.stamp - presses[-1][1] <= PRESS_BREAK:
-                    presses[-1][1] = reading.stamp
-                else:
-                    presses.append([reading.stamp, reading.stamp])
+                contacts.append(reading.stamp)
         if scan is None or sim.time + 1e-9 < next_control:
             continue
         next_control += CONTROL_PERIOD
@@ -67,7 +63,7 @@ def run(world, grid, start, duration, unstick):
                                       time=sim.time, command=command)
         command = arbiter.step(percepts)
         sim.command(*command)
-    return max([last - first for first, last in presses] or [0.0]), bumps
+    return longest_press(contacts), len(contacts)
 
 
 def main():

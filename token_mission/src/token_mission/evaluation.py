@@ -35,6 +35,7 @@ MAX_STEP = 0.3
 # The simulator reports a wall contact at every step it lasts; contacts further
 # apart than this (sim s) are separate bumps.
 BUMP_GAP = 1.0
+PRESS_BREAK = 0.2   # s without a contact tick (the simulator sends one per 10 ms step) that ends a press
 # Phase names after which a run has stopped by itself.
 FINAL_PHASES = ("done", "finished")
 
@@ -161,6 +162,16 @@ def count_bumps(stamps, gap=BUMP_GAP):
     return sum(1 for before, t in zip([None] + list(stamps), stamps) if before is None or t - before > gap)
 
 
+def longest_press(stamps, gap=PRESS_BREAK):
+    """The longest time (s) the robot pressed on a wall: a run of contact ticks (sorted stamps) without a gap over gap."""
+    longest, first = 0.0, None
+    for before, t in zip([None] + list(stamps), stamps):
+        if before is None or t - before > gap:
+            first = t
+        longest = max(longest, t - first)
+    return longest
+
+
 def closest_to_walls(world, trajectory):
     """The smallest gap (m) between the Burger's footprint and a wall along [t, x, y, yaw] poses.
 
@@ -191,7 +202,9 @@ def run_metrics(run, start=None, found=None, world=None):
     durations = phase_durations(events, end)
     metrics = {"sim_time": end, "stopped_by_itself": stopped, "last_phase": events[-1][1] if events else None,
                "phase_times": dict((p, d) for p, d in durations.items() if p not in FINAL_PHASES),
-               "distance": path_length([pose[1:] for pose in run.trajectory]), "bumps": count_bumps([t for t, _, _ in run.bumps]), "bump_messages": len(run.bumps)}
+               "distance": path_length([pose[1:] for pose in run.trajectory]),
+               "bumps": count_bumps([t for t, _, _ in run.bumps]), "bump_messages": len(run.bumps),
+               "longest_press": longest_press([t for t, _, _ in run.bumps])}
     if found is not None:
         true = to_map_frame(start, [Point(t["name"], t["x"], t["y"]) for t in run.true_tokens])
         metrics.update(score_tokens(found, true).as_dict())

@@ -141,7 +141,7 @@ class MissionError(Exception):
 
 def fault_argument(faults):
     """The launch argument of a list of fault mappings: YAML on one line."""
-    return yaml.safe_dump(list(faults), default_flow_style=True).strip()
+    return yaml.safe_dump(list(faults), default_flow_style=True, width=float('inf')).strip()
 
 
 def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,

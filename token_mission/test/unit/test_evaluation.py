@@ -9,8 +9,8 @@ from labyrinth_sim.world import World
 from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
 from token_mission import sim_runs
-from token_mission.evaluation import (Point, closest_to_walls, count_bumps, lost_walls, path_length, phase_durations,
-                                      run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
+from token_mission.evaluation import (Point, closest_to_walls, count_bumps, longest_press, lost_walls, path_length,
+                                      phase_durations, run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
 from token_mission.recording import Run
 
 IDENTITY = (0.0, 0.0, 0.0)
@@ -128,6 +128,13 @@ def test_a_long_wall_contact_is_one_bump():
     stamps = [100.0 + 0.01 * i for i in range(300)] + [250.0]
     assert count_bumps(stamps) == 2
     assert count_bumps([]) == 0
+
+
+def test_the_longest_press_is_the_longest_run_of_contact_ticks():
+    stamps = [10.0 + 0.01 * i for i in range(101)] + [20.0, 20.1, 20.2] + [30.0 + 0.01 * i for i in range(301)]
+    assert longest_press(stamps) == pytest.approx(3.0)
+    assert longest_press(stamps[:101]) == pytest.approx(1.0)
+    assert longest_press([5.0]) == 0.0 and longest_press([]) == 0.0
 
 
 def test_a_map_of_the_world_loses_no_wall_and_a_cut_one_is_found():
