@@ -8,8 +8,10 @@
   <arg name="shutdown_when_finished" default="false" doc="Exit once all tokens are found (scripted runs); otherwise stand still until Ctrl-C"/>
   <arg name="search_driver" default="in_process" doc="What drives the search to the camera's sightings: in_process (grid_navigation's navigator in the node) or move_base (the move_base action; start token_inspector move_base.launch beside)"/>
 
+  <!-- A detector that dies mid-mission is started again and takes over (token_detector.mission_note);
+       a scripted run ends with it instead (required and respawn exclude each other). -->
   <node pkg="token_detector" type="token_detector" name="token_detector" output="screen"
-        required="$(arg shutdown_when_finished)">
+        required="$(arg shutdown_when_finished)" respawn="$(eval not shutdown_when_finished)">
     <rosparam file="$(find token_detector)/param/token_detector.yaml" command="load"/>
     <param name="num_tokens" value="$(arg num_tokens)" type="int"/>
     <param name="skip_roundtrip" value="$(arg skip_roundtrip)"/>

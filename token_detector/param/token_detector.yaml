@@ -5,6 +5,9 @@
 # rad/s. The values are the code's defaults; the seed's thresholds are marked (seed).
 
 control_rate: 10.0          # Hz of the behaviour arbitration
+# Started again under the same roscore (respawned, restarted by hand), take over the tokens and
+# the round trip of the detector before (token_detector.mission_note); false: start anew.
+resume: true
 # s to stand still after the first map: the SLAM's first scans, from the start
 # pose whose heading it knows exactly, set the map's direction.
 settle_time: 2.0

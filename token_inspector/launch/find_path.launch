@@ -7,7 +7,8 @@
   <arg name="params" default="$(find token_inspector)/param/pathfinder.yaml"
        doc="Parameter file (robot_radius, snap_radius, frame_id)"/>
 
-  <node pkg="token_inspector" type="pathfinder" name="pathfinder" output="screen">
+  <!-- Started again if it dies: it keeps nothing but the map and the token file it reads. -->
+  <node pkg="token_inspector" type="pathfinder" name="pathfinder" output="screen" respawn="true">
     <rosparam file="$(arg params)" command="load"/>
     <param name="token_file" value="$(arg token_file)"/>
     <remap from="map" to="$(arg map_topic)"/>

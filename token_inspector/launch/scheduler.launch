@@ -6,7 +6,8 @@
   <arg name="params" default="$(find token_inspector)/param/scheduler.yaml"
        doc="Parameter file (strategy)"/>
 
-  <node pkg="token_inspector" type="scheduler_server" name="scheduler_server" output="screen">
+  <!-- Started again if it dies: it keeps the found flags in its token file. -->
+  <node pkg="token_inspector" type="scheduler_server" name="scheduler_server" output="screen" respawn="true">
     <rosparam file="$(arg params)" command="load"/>
     <param name="token_file" value="$(arg token_file)"/>
     <param name="strategy" value="$(arg strategy)"/>

@@ -5,8 +5,10 @@
   <arg name="shutdown_when_finished" default="false" doc="Exit once every token is visited (scripted runs); otherwise stand still until Ctrl-C"/>
   <arg name="params" default="$(find token_inspector)/param/inspector.yaml" doc="Parameter file (localization gate, runners, visit check)"/>
 
+  <!-- An inspector that dies mid-tour is started again: it localizes anew and asks the scheduler
+       for the next token (phase2_inspector_restart.test); a scripted run ends with it instead. -->
   <node pkg="token_inspector" type="inspector" name="inspector" output="screen"
-        required="$(arg shutdown_when_finished)">
+        required="$(arg shutdown_when_finished)" respawn="$(eval not shutdown_when_finished)">
     <rosparam file="$(arg params)" command="load"/>
     <param name="debug" value="$(arg debug)"/>
     <param name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>

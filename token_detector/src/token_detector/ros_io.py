@@ -18,6 +18,8 @@ from current_pos.conversions import marker, occupancy_map_from_msg
 from current_pos.msg import PoseTF
 from grid_navigation.planar import compose
 from map_files.map_io import MapError, save_map
+from map_files.token_file import TokenFileError
+from token_detector.mission_note import MissionNote
 from pixy_msgs.msg import PixyData
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import block_offset, blocks_of
@@ -140,10 +142,11 @@ class Senses(object):
 
 
 class Outputs(object):
-    """``cmd_vel``, the node's ``~phase`` and its ``~tokens`` in rviz, and the saved map."""
+    """``cmd_vel``, the node's ``~phase`` and its ``~tokens`` in rviz, the saved map and the mission note."""
 
     def __init__(self, output_dir, map_name):
         self.map_base = os.path.join(output_dir, map_name)
+        self.note = MissionNote(output_dir, rospy.get_param('/run_id', None))
         self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
         self.marker_pub = rospy.Publisher('~tokens', MarkerArray, queue_size=1, latch=True)
         # The mission's phase (mapping, searching, done), for progress displays and recorders.
@@ -174,8 +177,27 @@ class Outputs(object):
             markers.markers.append(label)
         self.marker_pub.publish(markers)
 
+    def take_over(self, registry, allowed, skip_roundtrip):
+        """Take over registry's token file if an earlier detector of this mission left it (and allowed).
+
+        Returns whether to skip the round trip: asked to, or that mission's is done. The note says
+        so from now on."""
+        done = self.note.previous() if allowed else None
+        if done is not None:
+            try:
+                registry.take_over()
+            except TokenFileError as error:
+                fatal('cannot take over the tokens of this mission: %s (resume:=false starts anew)', error)
+            rospy.loginfo('token_detector: taking over this mission from the detector before: %d tokens '
+                          'registered, %s', len(registry), 'searching' if done else 'mapping again')
+        self.note.write(skip_roundtrip or bool(done))
+        return skip_roundtrip or bool(done)
+
     def save_map(self, grid):
-        """Save grid (an OccupancyMap, or None before the first map) in map_server's format."""
+        """Save grid (an OccupancyMap, or None before the first map) in map_server's format.
+
+        Saved after the round trip: the note says so from now on."""
+        self.note.write(True)
         if grid is None:
             rospy.logerr('token_detector: no map received on %s yet, nothing saved', rospy.resolve_name('map'))
             return

@@ -2,7 +2,7 @@
 
 import math
 
-from map_files.token_file import Token, write_tokens
+from map_files.token_file import Token, read_tokens, write_tokens
 
 from token_detector import token_anchor
 
@@ -38,6 +38,11 @@ class TokenRegistry(object):
         self.tokens = []
         self.captures = []      # per token: (x, y) at the capture and its Anchor, or None
         self._walls = None      # (map, token_anchor.WallDistance) of the last map used
+
+    def take_over(self):
+        """Start from the tokens in the token file (a restart within the mission); TokenFileError if unreadable."""
+        self.tokens = read_tokens(self.path)
+        self.captures = [None] * len(self.tokens)   # their scans went with the detector that took them
 
     def __len__(self):
         return len(self.tokens)
