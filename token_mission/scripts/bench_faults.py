@@ -10,8 +10,10 @@ against the world's truth; phase 2's run bench_phase2.py from the seed's random
 kidnapped start on --phase2-map (a real lab map, its own world: amcl,
 move_base, the scheduler and the inspector). 'none' is each phase without a
 fault, to compare with. Prints per fault and phase: the outcome of each seed
-(finished in sim s, or how it failed), tokens lost (not found or not visited)
-and duplicated or visited twice, wall contacts and the longest press on a wall.
+(finished in sim s, with phase 1's largest token error on the saved map; or how
+it failed), tokens lost (not found or not visited) and duplicated or visited
+twice (phase 1: duplicates and false tokens), wall contacts and the longest
+press on a wall.
 """
 import argparse
 import json
@@ -66,7 +68,7 @@ def phase1_row(world, fault, seed, out):
     result = run_phase1(world, len(resolve_world(world, worlds).tokens), folder, speed=4, timeout=600.0, seed=seed,
                         faults=[fault] if fault else [])
     m = make_report(folder, worlds, world)["phase1"]
-    outcome = ("finished %.0f s" % m["sim_time"] if result.stopped_by_itself
+    outcome = ("finished %.0f s, error max %.1f cm" % (m["sim_time"], 100 * m["error_max"]) if result.stopped_by_itself
                else "failed: %d/%d found by %.0f s" % (m["tokens_found"], m["tokens_true"], m["sim_time"]))
     return {"outcome": outcome, "lost": len(m["missed"]), "duplicated": m["duplicates"] + m["false_tokens"],
             "bumps": m["bumps"], "longest_press": m["longest_press"]}

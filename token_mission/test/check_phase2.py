@@ -8,8 +8,13 @@ next, and starts it again (a restarted inspector localizes anew). Checks: the lo
 5 cm of the truth, every token reported visited exactly once with the true
 robot standing on it, Finished logged, no bump, no error logged by the
 inspector. ``~seed`` picks the start pose (-1: a new one every run; the
-seed is printed to repeat a failure).
+seed is printed to repeat a failure), unless ``~start`` gives it ([x, y,
+yaw] in the world). With ``~max_press`` (s), wall contacts are allowed as long
+as none lasts longer (a start wedged against a wall), else none is. With
+``~localize_for`` (s) only the start of the localization is judged: in that
+time no press longer than ``~max_press`` and the robot away from its start.
 """
+import math
 import os
 import random
 import shutil
@@ -30,8 +35,10 @@ from current_pos.conversions import planar_from_pose
 from labyrinth_sim.world_loaders import load_world
 from map_files.token_file import read_tokens
 from token_mission import sim_runs
+from token_mission.evaluation import longest_press
 
 TIME_LIMIT = 400.0          # sim s for the whole phase
+LEFT_START = 0.3            # m from its start the robot must get while it localizes
 RESTART_AFTER = 2           # visited tokens before the node is killed
 RESTART_DELAY = 3.0         # s on the way to the next token before the kill
 POSITION_TOLERANCE = 0.05   # m, localized estimate vs truth
@@ -70,8 +77,8 @@ class Phase2(unittest.TestCase):
     def test_phase2(self):
         world = load_world(self.map, tokens_path=self.tokens)
         distances = sim_runs.map_distances(self.map, self.tokens)
-        start = sim_runs.random_start(world, sim_runs.reaches_all(distances),
-                                      np.random.default_rng(self.seed))
+        start = tuple(rospy.get_param("~start", ())) or sim_runs.random_start(
+            world, sim_runs.reaches_all(distances), np.random.default_rng(self.seed))
         print("start seed %d: pose (%.3f, %.3f, %.3f)" % ((self.seed,) + start))
         record = sim_runs.RunRecord()
         rospy.Subscriber("/sim/true_pose", PoseStamped,
@@ -82,8 +89,11 @@ class Phase2(unittest.TestCase):
         rospy.Subscriber("/rosout", Log, lambda m: m.name == "/inspector" and m.level >= Log.ERROR
                          and errors.append(m.msg), queue_size=100)
 
-        def bumped(_msg):
+        contacts = []
+
+        def bumped(msg):
             record.bumps += 1
+            contacts.append(msg.header.stamp.to_sec())
         rospy.Subscriber("/sim/bump", PointStamped, bumped)
 
         teleport = rospy.Publisher("/sim/teleport", Pose2D, queue_size=1, latch=True)
@@ -96,10 +106,20 @@ class Phase2(unittest.TestCase):
                 and abs(record.truth[-1][1][1] - start[1]) < 0.01):
             rospy.sleep(0.05)
         record.bumps = 0   # contacts before the teleport are not the mission's
+        del contacts[:]
 
         starts = {"scheduler_server": self.start_scheduler, "inspector": self.start_inspector}
         restart = rospy.get_param("~restart", "scheduler_server")
         processes = dict((name, start()) for name, start in starts.items())
+        localize_for = rospy.get_param("~localize_for", None)
+        if localize_for is not None:
+            rospy.sleep(localize_for)
+            farthest = max(math.hypot(x - start[0], y - start[1]) for _, (x, y, _) in record.truth)
+            print("in %.0f s: longest press %.1f s, %d contact steps, %.2f m from the start at most"
+                  % (localize_for, longest_press(contacts), len(contacts), farthest))
+            self.assertLessEqual(longest_press(contacts), rospy.get_param("~max_press"), "pressed on a wall")
+            self.assertGreater(farthest, LEFT_START, "the robot never left its start")
+            return
         restarted, kill_at = False, None
         deadline = rospy.get_time() + TIME_LIMIT
         while record.finished is None and rospy.get_time() < deadline and not rospy.is_shutdown():
@@ -128,7 +148,12 @@ class Phase2(unittest.TestCase):
                          "reported on a token the robot was not on (seed %d): %s"
                          % (self.seed, record.describe_visits(positions)))
         self.assertTrue(all(t.found for t in read_tokens(self.token_copy)))
-        self.assertEqual(record.bumps, 0, "wall bumps (seed %d)" % self.seed)
+        max_press = rospy.get_param("~max_press", None)
+        if max_press is None:
+            self.assertEqual(record.bumps, 0, "wall bumps (seed %d)" % self.seed)
+        else:
+            print("longest press on a wall %.1f s (%d contact steps)" % (longest_press(contacts), len(contacts)))
+            self.assertLessEqual(longest_press(contacts), max_press, "pressed on a wall (seed %d)" % self.seed)
         self.assertEqual(errors, [], "the inspector logged errors (seed %d)" % self.seed)
 
 

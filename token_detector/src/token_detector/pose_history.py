@@ -39,6 +39,11 @@ class PoseHistory(object):
             old = bisect.bisect_left(self.stamps, self.stamps[-1] - self.span)
             del self.stamps[:old], self.poses[:old]
 
+    def newest(self):
+        """The newest pose's stamp, None while there is none."""
+        with self._lock:
+            return self.stamps[-1] if self.stamps else None
+
     def near(self, stamp):
         """(stamp, pose) stamped nearest stamp, None while there is none."""
         with self._lock:

@@ -5,6 +5,8 @@ The node wires these to token_detector.mission.TokenMission, which decides.
 import os
 import sys
 import tempfile
+import threading
+from collections import deque
 
 import rospy
 from geometry_msgs.msg import Twist, Vector3
@@ -26,6 +28,7 @@ from token_detector.pixy_detector import block_offset, blocks_of
 from token_detector.pose_history import PoseHistory
 
 STALE_CAMERA = 0.5  # s; older detections no longer describe what is ahead
+UNPLACED_KEPT = 100  # Pixy blocks (50 Hz) awaiting their pose: two seconds' worth
 TOKEN_NAMESPACE = 'token'   # marker namespace of the registered tokens (mission_recorder reads it)
 
 
@@ -71,6 +74,8 @@ class Senses(object):
         self.scan = self.map_pose = self.map_msg = self.map = None
         self.poses = PoseHistory()
         self.pixy_points = []
+        self.unplaced = deque(maxlen=UNPLACED_KEPT)  # (stamp, block offset) of Pixy blocks awaiting their pose
+        self.lock = threading.Lock()    # unplaced and pixy_points: the Pixy's, pose_tf's and the loop's threads
         self.detections, self.detections_stamp = [], rospy.Time(0)
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         rospy.Subscriber('pose_tf', PoseTF, self.on_pose, queue_size=1)
@@ -97,6 +102,7 @@ class Senses(object):
         self.inputs.heard('pose_tf', rospy.get_time())
         self.map_pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
         self.poses.add(msg.header.stamp.to_sec(), self.map_pose)
+        self.place_pixy_blocks()
 
     def on_map(self, msg):
         self.map_msg = msg
@@ -114,11 +120,23 @@ class Senses(object):
         self.inputs.heard('pixy', rospy.get_time())
         self.pixy.update(blocks_of(msg))
         last = self.pixy.last_block
-        # Placed where the robot was when the Pixy saw it (the driver stamps every message with blocks).
-        pose = self.poses.at(msg.header.stamp.to_sec()) if last is not None else None
-        if pose is not None:
-            x, y = block_offset(last)
-            self.pixy_points.append(compose(pose, (x, y, 0.0))[:2])
+        if last is not None:    # the driver stamps every message with blocks
+            with self.lock:
+                self.unplaced.append((msg.header.stamp.to_sec(), block_offset(last)))
+        self.place_pixy_blocks()
+
+    def place_pixy_blocks(self):
+        """Put each Pixy block where the robot was when the Pixy saw it, once that pose has come.
+
+        Odometry may come after the Pixy (a robot clock lagging the remote PC's, tf_delay in the
+        simulator): placed with the newest pose instead, blocks landed up to 11 cm off, and phase 1
+        registered false tokens.
+        """
+        newest = self.poses.newest()
+        with self.lock:
+            while self.unplaced and newest is not None and self.unplaced[0][0] <= newest:
+                stamp, (x, y) = self.unplaced.popleft()
+                self.pixy_points.append(compose(self.poses.at(stamp), (x, y, 0.0))[:2])
 
     def current_map(self):
         """The latest SLAM map as an OccupancyMap, converted once per message; None before the first."""
@@ -134,7 +152,8 @@ class Senses(object):
         # Where the robot was when the scan was taken, as move_base looks it up in tf; the pose at
         # the callback was up to 11.5 cm and 0.36 rad off at 4x, which put walls that far off.
         scan_pose = self.poses.at(scan.header.stamp.to_sec())
-        pixy_points, self.pixy_points = self.pixy_points, []
+        with self.lock:
+            pixy_points, self.pixy_points = self.pixy_points, []
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
                                   scan.range_max, pose=self.map_pose, detections=self.detections if fresh else [],
                                   on_token=self.pixy.on_token, pixy_points=pixy_points, scan_pose=scan_pose,

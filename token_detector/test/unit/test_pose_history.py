@@ -37,3 +37,11 @@ def test_the_pose_stamped_nearest_from_either_source():
     assert history.near(4.06) == (4.1, "odometry at 4.1")
     history.add(5.5, "feedback at 5.5")      # poses more than a span older than the newest go
     assert history.near(3.0) == (4.95, "feedback at 4.95")
+
+
+def test_the_newest_stamp_tells_which_readings_the_history_covers():
+    history = PoseHistory()
+    assert history.newest() is None
+    history.add(2.0, (0.0, 0.0, 0.0))
+    history.add(1.5, (0.0, 0.0, 0.0))
+    assert history.newest() == 2.0
