@@ -26,7 +26,7 @@ import rospkg
 
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from token_mission import sim_runs
-from token_mission.report import make_report
+from token_mission.report import ReportError, make_report
 from token_mission.sim_run import fault_argument, run_phase1
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
@@ -67,7 +67,11 @@ def phase1_row(world, fault, seed, out):
     worlds = os.path.join(rospkg.RosPack().get_path("labyrinth_sim"), "worlds")
     result = run_phase1(world, len(resolve_world(world, worlds).tokens), folder, speed=4, timeout=600.0, seed=seed,
                         faults=[fault] if fault else [])
-    m = make_report(folder, worlds, world)["phase1"]
+    try:
+        m = make_report(folder, worlds, world)["phase1"]
+    except ReportError as error:
+        return {"outcome": "failed: %s" % error, "lost": None, "duplicated": None, "bumps": None,
+                "longest_press": None}
     outcome = ("finished %.0f s, error max %.1f cm" % (m["sim_time"], 100 * m["error_max"]) if result.stopped_by_itself
                else "failed: %d/%d found by %.0f s" % (m["tokens_found"], m["tokens_true"], m["sim_time"]))
     return {"outcome": outcome, "lost": len(m["missed"]), "duplicated": m["duplicates"] + m["false_tokens"],
@@ -130,7 +134,8 @@ def main():
     parser.add_argument("--phases", nargs="+", default=["1", "2"], choices=["1", "2"], help="phases to run")
     parser.add_argument("--out", default=os.path.join(ROOT, ".ws", "bench_faults"), help="runs' outputs and logs")
     args = parser.parse_args()
-    lab_map = os.path.abspath(args.phase2_map)
+    # The nodes run in ROS_HOME: relative paths would not reach them.
+    lab_map, args.out = os.path.abspath(args.phase2_map), os.path.abspath(args.out)
     table = []
     for phase, faults in (("1", PHASE1_FAULTS), ("2", PHASE2_FAULTS)):
         if phase not in args.phases:
