@@ -139,4 +139,6 @@ class Evidence(object):
 
     def judge(self, check, token_xy, now):
         """check.judge (a VisitCheck) on this evidence: (how, stamp) or None."""
-        return check.judge(token_xy, now, self.sightings, self.history, list(self.latest.values()))
+        # A copy: the Pixy's callback appends from its own thread, and a deque changed while the
+        # loop walks it raises.
+        return check.judge(token_xy, now, list(self.sightings), self.history, list(self.latest.values()))
