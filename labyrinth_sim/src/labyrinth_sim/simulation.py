@@ -128,7 +128,9 @@ class Simulation(object):
 
     def _delay_odometry(self, readings, now):
         delay = self.faults.active('tf_delay', now)
-        for reading in [r for r in readings if r.kind == 'odom'] if delay or self.late else []:
+        if not delay and not self.late:
+            return readings
+        for reading in [r for r in readings if r.kind == 'odom']:
             # In order: once the delay ends, what is queued still goes first.
             release = max(now + (delay.params['delay'] if delay else 0.0), self.late[-1][0] if self.late else now)
             self.late.append((release, reading))

@@ -72,6 +72,6 @@ class RobotInputs(InputWatch):
 
     def heard_scan(self, now, ranges, range_min, range_max):
         """A scan arrived; True when it is usable."""
-        returns = sum(1 for r in ranges if range_min <= r <= range_max)
-        self.heard("scan", now, returns >= self.min_scan_returns)
-        return returns >= self.min_scan_returns
+        usable = sum(1 for r in ranges if range_min <= r <= range_max) >= self.min_scan_returns
+        self.heard("scan", now, usable)
+        return usable
