@@ -225,7 +225,7 @@ class MoveTowardsToken(Behaviour):
 
     def _new_detection(self, percepts):
         for detection in percepts.detections:   # nearest first
-            x, y, _ = compose(percepts.pose, (detection.x, detection.y, 0.0))
+            x, y, _ = compose(percepts.camera_pose, (detection.x, detection.y, 0.0))
             if not self._ignored((x, y), percepts):
                 return x, y
         return None

@@ -58,6 +58,8 @@ class Percepts(object):
     left_wall: WallPoint of the nearest return on the left side, or None.
     pose: robot (x, y, yaw) in the map frame, or None while unknown.
     detections: camera Detections, nearest first.
+    camera_pose: the map pose when the camera took those detections'
+        frame; pose when not given.
     on_token: the Pixy (debounced) reports a token under the robot.
     pixy_points: map (x, y) of the floor under every Pixy block since the
         last snapshot, each placed with the pose when the Pixy saw it.
@@ -75,7 +77,7 @@ class Percepts(object):
         (none yet, or move_base drove); the driver fills it in (unstick).
     """
 
-    def __init__(self, sectors=None, left_wall=None, pose=None, detections=(),
+    def __init__(self, sectors=None, left_wall=None, pose=None, detections=(), camera_pose=None,
                  on_token=False, pixy_points=(), tokens=(), free_ahead=math.inf,
                  obstacles=None, scan_pose=None, map=None, time=0.0, command=None):
         self.sectors = dict((name, math.inf) for name in SECTORS)
@@ -84,6 +86,7 @@ class Percepts(object):
         self.free_ahead = float(free_ahead)
         self.pose = pose
         self.detections = list(detections)
+        self._camera_pose = camera_pose
         self.on_token = bool(on_token)
         self.pixy_points = list(pixy_points)
         self.tokens = list(tokens)
@@ -92,6 +95,10 @@ class Percepts(object):
         self.map = map
         self.time = float(time)
         self.command = command
+
+    @property
+    def camera_pose(self):
+        return self.pose if self._camera_pose is None else self._camera_pose
 
     def __repr__(self):
         return "Percepts(%r)" % self.__dict__

@@ -7,6 +7,10 @@ of where they lie, and phase 2 once counted the token it was leaving as the
 next one's visit). Composing a Pixy block with the pose at the message's own
 stamp puts the sighting where it belongs.
 
+A camera frame has the same problem the other way round when the odometry
+comes late (a robot clock behind the remote PC's): the newest pose is older
+than the frame, so a frame waits until the pose of its own time has come.
+
 Poses may come from several sources (phase 2: pose_tf and move_base's
 feedback) whose stamps interleave out of order; callbacks add them from
 their own threads.
@@ -69,3 +73,19 @@ class PoseHistory(object):
         f = (stamp - t0) / (t1 - t0) if t1 > t0 else 0.0
         return (x0 + f * (x1 - x0), y0 + f * (y1 - y0),
                 normalize_angle(a0 + f * normalize_angle(a1 - a0)))
+
+
+def newest_placed(frames, poses, max_age):
+    """The newest of ``frames`` that ``poses`` can place, with the pose of its time.
+
+    frames: (stamp, reading) in stamp order; poses: a PoseHistory.
+    Returns (reading, pose), or None when no frame up to the newest pose's
+    stamp is less than max_age s older than it.
+    """
+    newest = poses.newest()
+    if newest is None:
+        return None
+    for stamp, reading in reversed(frames):
+        if stamp <= newest:
+            return (reading, poses.at(stamp)) if newest - stamp < max_age else None
+    return None

@@ -25,10 +25,11 @@ from token_detector.mission_note import MissionNote
 from pixy_msgs.msg import PixyData
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import block_offset, blocks_of
-from token_detector.pose_history import PoseHistory
+from token_detector.pose_history import PoseHistory, newest_placed
 
 STALE_CAMERA = 0.5  # s; older detections no longer describe what is ahead
 UNPLACED_KEPT = 100  # Pixy blocks (50 Hz) awaiting their pose: two seconds' worth
+FRAMES_KEPT = 20    # camera frames (10 Hz) awaiting their pose: two seconds' worth
 TOKEN_NAMESPACE = 'token'   # marker namespace of the registered tokens (mission_recorder reads it)
 
 
@@ -75,8 +76,8 @@ class Senses(object):
         self.poses = PoseHistory()
         self.pixy_points = []
         self.unplaced = deque(maxlen=UNPLACED_KEPT)  # (stamp, block offset) of Pixy blocks awaiting their pose
-        self.lock = threading.Lock()    # unplaced and pixy_points: the Pixy's, pose_tf's and the loop's threads
-        self.detections, self.detections_stamp = [], rospy.Time(0)
+        self.frames = deque(maxlen=FRAMES_KEPT)     # (stamp, detections) of the camera's frames
+        self.lock = threading.Lock()    # unplaced, pixy_points and frames: the callbacks' and the loop's threads
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         rospy.Subscriber('pose_tf', PoseTF, self.on_pose, queue_size=1)
         rospy.Subscriber('raspicam_node/image/compressed', CompressedImage, self.on_image, queue_size=1,
@@ -114,7 +115,8 @@ class Senses(object):
             rospy.logwarn_throttle(5.0, 'token_detector: skipping a corrupt camera frame (%d bytes)', len(msg.data))
             return
         self.inputs.heard('camera', rospy.get_time())
-        self.detections, self.detections_stamp = detections, msg.header.stamp
+        with self.lock:
+            self.frames.append((msg.header.stamp.to_sec(), detections))
 
     def on_pixy(self, msg):
         self.inputs.heard('pixy', rospy.get_time())
@@ -145,17 +147,23 @@ class Senses(object):
         return self.map
 
     def percepts(self):
-        """Percepts of the latest scan, the camera's fresh detections and the Pixy's points since the last call."""
+        """Percepts of the latest scan, the camera's fresh detections and the Pixy's points since the last call.
+
+        The detections are the newest frame's that the robot's pose of its time has come for, with
+        that pose: placed with the newest pose while the odometry came 0.5 s late, camera sightings
+        lay up to 11 cm off, and phase 1 found 2 of 3 tokens in 600 s on one seed of three.
+        """
         now = rospy.Time.now()
-        fresh = (now - self.detections_stamp).to_sec() < STALE_CAMERA
         scan = self.scan
         # Where the robot was when the scan was taken, as move_base looks it up in tf; the pose at
         # the callback was up to 11.5 cm and 0.36 rad off at 4x, which put walls that far off.
         scan_pose = self.poses.at(scan.header.stamp.to_sec())
         with self.lock:
             pixy_points, self.pixy_points = self.pixy_points, []
+            frame = newest_placed(self.frames, self.poses, STALE_CAMERA)
+        detections, camera_pose = frame or ([], None)
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
-                                  scan.range_max, pose=self.map_pose, detections=self.detections if fresh else [],
+                                  scan.range_max, pose=self.map_pose, detections=detections, camera_pose=camera_pose,
                                   on_token=self.pixy.on_token, pixy_points=pixy_points, scan_pose=scan_pose,
                                   map=self.current_map(), time=now.to_sec())
 

@@ -54,11 +54,11 @@ class Sightings(object):
         self.sightings = []
 
     def observe(self, percepts):
-        """Add the percepts' camera detections, moved into the map frame by their pose."""
-        if percepts.pose is None:
+        """Add the percepts' camera detections, moved into the map frame by the pose of their frame."""
+        if percepts.camera_pose is None:
             return
         for detection in percepts.detections:
-            x, y, _ = compose(percepts.pose, (detection.x, detection.y, 0.0))
+            x, y, _ = compose(percepts.camera_pose, (detection.x, detection.y, 0.0))
             self.add(x, y)
 
     def add(self, x, y):

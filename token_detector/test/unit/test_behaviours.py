@@ -186,6 +186,9 @@ def test_move_towards_token_targets_the_nearest_unregistered_detection():
     assert move.target == pytest.approx((0.8, 0.6))     # the nearest one is registered
     assert not sees(move, Percepts(detections=[detection(0.4, 0.0)]))   # no pose
     assert not sees(MoveTowardsToken(), Percepts(pose=pose))
+    late = MoveTowardsToken()       # the frame was taken 0.2 m back along the robot's way
+    assert sees(late, Percepts(pose=pose, camera_pose=(1.0, -0.2, math.pi / 2), detections=[detection(0.6, 0.2)]))
+    assert late.target == pytest.approx((0.8, 0.4))
 
 
 def test_move_towards_token_command_turns_to_the_token_and_slows_down_near_it():

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from token_detector.pose_history import PoseHistory
+from token_detector.pose_history import PoseHistory, newest_placed
 
 
 def test_poses_between_stamps_are_interpolated():
@@ -45,3 +45,18 @@ def test_the_newest_stamp_tells_which_readings_the_history_covers():
     history.add(2.0, (0.0, 0.0, 0.0))
     history.add(1.5, (0.0, 0.0, 0.0))
     assert history.newest() == 2.0
+
+
+def test_a_frame_waits_for_the_pose_of_its_time():
+    history = PoseHistory()
+    assert newest_placed([(1.0, "frame at 1.0")], history, 0.5) is None
+    history.add(1.0, (0.0, 0.0, 0.0))
+    history.add(1.2, (0.2, 0.0, 0.0))
+    frames = [(1.1, "frame at 1.1"), (1.3, "frame at 1.3")]    # odometry lags: 1.3 has no pose yet
+    reading, pose = newest_placed(frames, history, 0.5)
+    assert reading == "frame at 1.1" and pose[0] == pytest.approx(0.1)
+    history.add(1.4, (0.4, 0.0, 0.0))
+    reading, pose = newest_placed(frames, history, 0.5)
+    assert reading == "frame at 1.3" and pose[0] == pytest.approx(0.3)
+    history.add(1.9, (0.4, 0.0, 0.0))           # the camera went silent: its last frame goes stale
+    assert newest_placed(frames, history, 0.5) is None

@@ -32,6 +32,14 @@ def test_observe_moves_detections_into_the_map_frame():
     assert math.hypot(only.x - 1.0, only.y - 2.5) < 1e-9 and only.detections == 1
 
 
+def test_detections_are_placed_with_the_pose_of_their_frame():
+    sightings = Sightings()
+    # The frame was taken at (1, 2); the robot has since driven on to (1.5, 2).
+    sightings.observe(Percepts(pose=(1.5, 2.0, 0.0), camera_pose=(1.0, 2.0, 0.0), detections=[detection(0.5, 0.0)]))
+    (only,) = sightings.sightings
+    assert (only.x, only.y) == (pytest.approx(1.5), pytest.approx(2.0))
+
+
 def test_pending_needs_enough_detections_and_no_token_there():
     sightings = Sightings(min_detections=3, max_attempts=2)
     for _ in range(3):
