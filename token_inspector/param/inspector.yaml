@@ -79,6 +79,9 @@ pixy_match: 0.10              # m, Pixy view centre within this of the goal = th
 pixy_forward: 0.09            # m, Pixy view centre ahead of base_footprint
 max_pose_age: 0.2             # s; a pose further from a Pixy sighting judges no visit by it
 max_evidence_age: 1.0         # s; older poses and sightings judge no visit (late odometry is judged)
+# A visit by the base's pose alone needs the scan of its time to fit the map from that pose (this share
+# of its beams on the walls, as lost_agreement; 0: not checked): after a kidnap amcl's pose stood on a token.
+min_visit_agreement: 0.85
 pixy_signature: 1             # colour signature the token was trained as
 
 # Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come

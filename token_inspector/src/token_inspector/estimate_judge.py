@@ -18,6 +18,7 @@ from grid_navigation.planar import compose
 
 SCANS_KEPT = 30     # latest scans kept to find the one an estimate was computed from
 SAME_STAMP = 1e-3   # s; an amcl_pose carries its scan's stamp
+SCAN_GAP = 0.5      # s; a scan further than this from a moment tells nothing of it (the LiDAR turns at 5 Hz)
 
 Scan = namedtuple("Scan", "stamp frame ranges angle_min angle_increment range_min range_max")
 Scan.__doc__ = """A LaserScan's fields the scan agreement needs (stamp in s)."""
@@ -60,7 +61,7 @@ class EstimateJudge(object):
             if pending is None or abs(scan.stamp - pending.stamp) >= SAME_STAMP:
                 return None
             self._pending = None
-        return self._judge(pending, self.agreement(pending, scan))
+        return self._judge(pending, self.agreement((pending.x, pending.y, pending.yaw), scan))
 
     def on_estimate(self, estimate):
         """Judge estimate on its scan (later, when that has not come yet); a log message or None."""
@@ -72,16 +73,27 @@ class EstimateJudge(object):
             if scan is None:
                 self._pending = estimate
                 return None
-        return self._judge(estimate, self.agreement(estimate, scan))
+        return self._judge(estimate, self.agreement((estimate.x, estimate.y, estimate.yaw), scan))
 
-    def agreement(self, estimate, scan):
-        """Share of scan's beams that end on the map's walls seen from estimate; None if unknown."""
+    def agreement(self, pose, scan):
+        """Share of scan's beams that end on the map's walls seen from the base's map pose (x, y, yaw);
+        None if unknown."""
         mount = self.mount_of(scan.frame)
         if self.scan_agreement is None or mount is None:
             return None
         angles = [scan.angle_min + i * scan.angle_increment for i in range(len(scan.ranges))]
-        return self.scan_agreement.fraction(compose((estimate.x, estimate.y, estimate.yaw), mount),
-                                            scan.ranges, angles, scan.range_min, scan.range_max)
+        return self.scan_agreement.fraction(compose(pose, mount), scan.ranges, angles, scan.range_min,
+                                            scan.range_max)
+
+    def agreement_at(self, poses, stamp):
+        """agreement of the scan taken nearest stamp (s), seen from poses' pose of that scan's time
+        (a PoseHistory); None if unknown, or if no scan was taken within SCAN_GAP of stamp."""
+        with self.lock:
+            scan = min(self._scans, key=lambda s: abs(s.stamp - stamp), default=None)
+        if scan is None or abs(scan.stamp - stamp) > SCAN_GAP:
+            return None
+        pose = poses.at(scan.stamp)
+        return None if pose is None else self.agreement(pose, scan)
 
     def _judge(self, estimate, agreement):
         """Hand the estimate to the gate, or once localized to the lost check.

@@ -9,6 +9,10 @@ Two independent signs count:
 - the base (base_footprint) is within the token's extent, i.e. within half
   the token's side (10 cm paper: 5 cm) of its centre. The circle inscribed
   in the square is used because the token's orientation is not recorded.
+  That rests on the pose alone, so the scan of its time must fit the map
+  seen from it (``min_agreement``): after a kidnap, and with wheels slipping
+  30 %, amcl's pose stood on a token the robot was not on for the 1-3 s
+  before the inspector's lost check noticed, and counted a visit.
 
 Both use the localized pose in the map frame, as the token positions do,
 and only one of the right time: pose_tf has come up to a second late
@@ -35,6 +39,7 @@ TOKEN_HALF_SIZE = 0.05   # m, half the side of a 10 x 10 cm token
 PIXY_MATCH = 0.10        # m, Pixy view centre to token centre for "this token"
 MAX_POSE_AGE = 0.2       # s; at 2.84 rad/s an older pose's Pixy view point is 5 cm off
 MAX_EVIDENCE_AGE = 1.0   # s; a pose stamped before this tells nothing new of where the robot is
+MIN_AGREEMENT = 0.85     # the inspector's lost_agreement: below it, the pose is taken for wrong
 SIGHTINGS_KEPT = 100     # the Pixy's 50 Hz messages over two seconds
 
 
@@ -57,15 +62,22 @@ class VisitCheck(object):
     pixy_forward: Pixy view centre ahead of base_footprint (m).
     max_pose_age: a pose further than this (s) from a sighting tells nothing of it.
     max_evidence_age: older evidence (s; poses, sightings) tells nothing.
+    min_agreement: the share of the scan's beams on the map's walls, seen
+        from the pose, that a base visit needs (0: not checked).
     """
 
     def __init__(self, extent=TOKEN_HALF_SIZE, pixy_match=PIXY_MATCH, pixy_forward=PIXY_FORWARD,
-                 max_pose_age=MAX_POSE_AGE, max_evidence_age=MAX_EVIDENCE_AGE):
+                 max_pose_age=MAX_POSE_AGE, max_evidence_age=MAX_EVIDENCE_AGE, min_agreement=MIN_AGREEMENT):
         self.extent = float(extent)
         self.pixy_match = float(pixy_match)
         self.pixy_forward = float(pixy_forward)
         self.max_pose_age = float(max_pose_age)
         self.max_evidence_age = float(max_evidence_age)
+        self.min_agreement = float(min_agreement)
+
+    def scan_fits(self, agreement):
+        """Does a scan agreement (None: unknown) let a base visit count?"""
+        return self.min_agreement <= 0.0 or (agreement is not None and agreement >= self.min_agreement)
 
     def reason(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         """'pixy' or 'base' when the robot stands on the token, else None.
@@ -82,7 +94,7 @@ class VisitCheck(object):
             return "base"
         return None
 
-    def judge(self, token_xy, now, sightings, history, latest):
+    def judge(self, token_xy, now, sightings, history, latest, agreement_at=None):
         """(how, stamp) when the robot stood on the token, as known at time now (s), else None.
 
         how is 'pixy' or 'base'; stamp (s) is the time of the evidence: the
@@ -93,6 +105,9 @@ class VisitCheck(object):
             pose history stamped nearest it.
         history: a token_detector.pose_history.PoseHistory.
         latest: (pose, stamp) of each pose source's newest pose, for the base.
+        agreement_at(history, stamp): the scan agreement of that time as the
+            history places the robot, or None if unknown
+            (EstimateJudge.agreement_at); None: the scan is not checked.
         """
         for sighting in reversed(sightings):
             if now - sighting > self.max_evidence_age:
@@ -101,7 +116,8 @@ class VisitCheck(object):
             if found is not None and self.reason(found[1], token_xy, True, abs(found[0] - sighting)):
                 return "pixy", sighting
         for pose, stamp in latest:
-            if pose is not None and self.reason(pose, token_xy, False, now - stamp):
+            if (pose is not None and self.reason(pose, token_xy, False, now - stamp)
+                    and (agreement_at is None or self.scan_fits(agreement_at(history, stamp)))):
                 return "base", stamp
         return None
 
@@ -114,11 +130,13 @@ class Evidence(object):
 
     Each pose source (the inspector's: pose_tf and move_base's feedback)
     keeps its newest (pose, stamp) for the base check, and every pose goes
-    into one PoseHistory for the Pixy's sightings; sightings holds the stamps
-    of the latest Pixy messages that saw a token (``add_sighting``).
+    into one PoseHistory for the Pixy's sightings and the scans; sightings
+    holds the stamps of the latest Pixy messages that saw a token
+    (``add_sighting``); agreement_at as VisitCheck.judge takes it.
     """
 
-    def __init__(self, sources):
+    def __init__(self, sources, agreement_at=None):
+        self.agreement_at = agreement_at
         self.history = PoseHistory()
         self.latest = dict((source, (None, None)) for source in sources)
         self.sightings = deque(maxlen=SIGHTINGS_KEPT)
@@ -141,4 +159,5 @@ class Evidence(object):
         """check.judge (a VisitCheck) on this evidence: (how, stamp) or None."""
         # A copy: the Pixy's callback appends from its own thread, and a deque changed while the
         # loop walks it raises.
-        return check.judge(token_xy, now, list(self.sightings), self.history, list(self.latest.values()))
+        return check.judge(token_xy, now, list(self.sightings), self.history, list(self.latest.values()),
+                           self.agreement_at)

@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 
+from token_detector.pose_history import PoseHistory
 from token_detector.wall_following import WallFollowingParams
 from token_inspector.estimate_judge import EstimateJudge, Scan
 from token_inspector.localizer import LocalizationGate, LostCheck, WallLocalizer, estimate_from_covariance
@@ -99,3 +100,18 @@ def test_once_localized_scans_that_stop_fitting_mean_lost_until_the_next_start()
     assert j.lost
     j.start(3.0)
     assert not j.lost and j.localizer.gate.localized is None
+
+
+def test_the_agreement_of_a_moment_is_the_nearest_scans_seen_from_the_pose_of_its_time():
+    j = judge()
+    poses = PoseHistory()
+    assert j.agreement_at(poses, 2.0) is None            # no scan yet
+    j.on_scan(scan_from(2.0, 0.3, 0.1))
+    assert j.agreement_at(poses, 2.05) is None           # no pose yet
+    poses.add(1.9, (0.2, 0.1, 0.0))
+    poses.add(2.1, (0.4, 0.1, 0.0))                     # at 2.0, interpolated: where the scan was taken
+    assert j.agreement_at(poses, 2.05) == 1.0
+    assert j.agreement_at(poses, 2.6) is None           # the nearest scan is too far from that moment
+    kidnapped = PoseHistory()
+    kidnapped.add(2.0, (1.0, -0.2, 0.0))
+    assert j.agreement_at(kidnapped, 2.0) < 0.5

@@ -97,3 +97,22 @@ def test_evidence_judges_with_each_sources_newest_pose_and_forgets_a_source():
     # The Pixy's sighting is judged with the pose of its time, whichever source gave it.
     evidence.add_sighting(5.1)
     assert evidence.judge(check, (1.1, 1.0), 5.15) == ("pixy", 5.1)
+
+
+def test_a_base_visit_needs_the_scan_of_its_time_to_fit_the_map():
+    agreements = {5.0: 0.6, 6.0: 0.95}      # a kidnap: the scans stopped fitting, then amcl found the robot
+
+    def agreement_at(history, stamp):
+        return agreements.get(stamp)
+
+    check = VisitCheck(min_agreement=0.85)
+    evidence = Evidence(("pose_tf",), agreement_at)
+    evidence.add_pose("pose_tf", 5.0, (1.0, 1.0, 0.0))
+    assert evidence.judge(check, (1.0, 1.0), 5.1) is None
+    evidence.add_sighting(5.0)      # a Pixy sighting of the goal still counts: a token was there
+    assert evidence.judge(check, (1.09, 1.0), 5.1) == ("pixy", 5.0)
+    evidence.add_pose("pose_tf", 6.0, (1.0, 1.0, 0.0))
+    assert evidence.judge(check, (1.0, 1.0), 6.1) == ("base", 6.0)
+    evidence.add_pose("pose_tf", 7.0, (1.0, 1.0, 0.0))     # no scan of that time: unknown
+    assert evidence.judge(check, (1.0, 1.0), 7.1) is None
+    assert evidence.judge(VisitCheck(min_agreement=0.0), (1.0, 1.0), 7.1) == ("base", 7.0)
