@@ -31,6 +31,9 @@ max_misfit_time: 20.0
 # lost_agreement, and the inspector localizes again (localizer.LostCheck; lost_window 0: never).
 lost_agreement: 0.85
 lost_window: 10
+# ... unless the median share among the beams not cut short (ending in the open with no wall of the map
+# on their way: something the map lacks, a moved wall) is at least lost_unblocked (above 1: never so).
+lost_unblocked: 0.9
 base_frame: base_footprint    # frame of amcl's pose; the LiDAR's mount is looked up against it
 
 # MoveBaseRunner

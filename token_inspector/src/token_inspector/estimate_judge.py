@@ -61,29 +61,29 @@ class EstimateJudge(object):
             if pending is None or abs(scan.stamp - pending.stamp) >= SAME_STAMP:
                 return None
             self._pending = None
-        return self._judge(pending, self.agreement((pending.x, pending.y, pending.yaw), scan))
+        return self._judge(pending, scan)
 
     def on_estimate(self, estimate):
         """Judge estimate on its scan (later, when that has not come yet); a log message or None."""
         if not self.checks_scans:
-            return self._judge(estimate, None)
+            return self._judge(estimate)
         with self.lock:
             scan = next((s for s in reversed(self._scans) if abs(s.stamp - estimate.stamp) < SAME_STAMP),
                         None)
             if scan is None:
                 self._pending = estimate
                 return None
-        return self._judge(estimate, self.agreement((estimate.x, estimate.y, estimate.yaw), scan))
+        return self._judge(estimate, scan)
 
-    def agreement(self, pose, scan):
-        """Share of scan's beams that end on the map's walls seen from the base's map pose (x, y, yaw);
-        None if unknown."""
+    def agreement(self, pose, scan, unblocked=False):
+        """Share of scan's beams that end on the map's walls seen from the base's map pose (x, y, yaw),
+        of those not cut short when unblocked (scan_agreement); None if unknown."""
         mount = self.mount_of(scan.frame)
         if self.scan_agreement is None or mount is None:
             return None
         angles = [scan.angle_min + i * scan.angle_increment for i in range(len(scan.ranges))]
-        return self.scan_agreement.fraction(compose(pose, mount), scan.ranges, angles, scan.range_min,
-                                            scan.range_max)
+        share = self.scan_agreement.unblocked_fraction if unblocked else self.scan_agreement.fraction
+        return share(compose(pose, mount), scan.ranges, angles, scan.range_min, scan.range_max)
 
     def agreement_at(self, poses, stamp):
         """agreement of the scan taken nearest stamp (s), seen from poses' pose of that scan's time
@@ -95,15 +95,19 @@ class EstimateJudge(object):
         pose = poses.at(scan.stamp)
         return None if pose is None else self.agreement(pose, scan)
 
-    def _judge(self, estimate, agreement):
-        """Hand the estimate to the gate, or once localized to the lost check.
+    def _judge(self, estimate, scan=None):
+        """Hand the estimate to the gate, or once localized to the lost check, with its scan's
+        agreement (none without a scan).
 
         Returns why a sure estimate did not pass, for the log, or None.
         """
         gate = self.localizer.gate
+        pose = (estimate.x, estimate.y, estimate.yaw)
+        agreement = None if scan is None else self.agreement(pose, scan)
         with self.lock:
             if gate.localized is not None:
-                if self.lost_check.update(agreement):
+                unblocked = None if agreement is None else self.agreement(pose, scan, unblocked=True)
+                if self.lost_check.update(agreement, unblocked):
                     self.lost = True
                 return None
             self.localizer.update(estimate, agreement)

@@ -241,27 +241,37 @@ class LostCheck(object):
     those of the tour after it. Measured on four recorded runs: where amcl was right, the
     median share of the last 10 estimates never fell below 0.96 while touring; where it
     was wrong, it fell to 0.56-0.87 within 45 s. Lost: that median below ``min_agreement``
-    over ``window`` estimates (window 0: never lost).
+    over ``window`` estimates (window 0: never lost), unless the misses are beams cut short
+    by something the map lacks: the median unblocked share (scan_agreement) at least
+    ``min_unblocked`` (above 1: never so). A 15 x 5 cm box the map lacked took the median
+    share at the truth to 0.84-0.85 beside it, and the inspector localized again and
+    again there until its 900 s ran out.
     """
 
-    def __init__(self, min_agreement=0.85, window=10):
+    def __init__(self, min_agreement=0.85, window=10, min_unblocked=0.9):
         if not 0.0 <= min_agreement <= 1.0:
             raise ValueError("min_agreement is a share in [0, 1], got %r" % min_agreement)
         if window < 0:
             raise ValueError("window must not be negative, got %r" % window)
         self.min_agreement = float(min_agreement)
+        self.min_unblocked = float(min_unblocked)
         self.window = int(window)
         self.shares = deque(maxlen=self.window)
+        self.unblocked = deque(maxlen=self.window)
 
     def reset(self):
         self.shares.clear()
+        self.unblocked.clear()
 
-    def update(self, agreement):
-        """Take one estimate's share (None: not measured, skipped); True when lost."""
+    def update(self, agreement, unblocked=None):
+        """Take one estimate's share and unblocked share (None: not measured: the share is
+        skipped, the unblocked share explains nothing); True when lost."""
         if self.window == 0 or agreement is None:
             return False
         self.shares.append(agreement)
-        return len(self.shares) == self.window and median(self.shares) < self.min_agreement
+        self.unblocked.append(0.0 if unblocked is None else unblocked)
+        return (len(self.shares) == self.window and median(self.shares) < self.min_agreement
+                and median(self.unblocked) < self.min_unblocked)
 
     @property
     def median(self):
@@ -269,8 +279,9 @@ class LostCheck(object):
 
     def describe(self):
         """Why the robot is lost, for the log."""
-        return ("median %.0f%% of the beams on the map's walls over the last %d estimates"
-                % (100.0 * (self.median or 0.0), self.window))
+        return ("median %.0f%% of the beams on the map's walls over the last %d estimates, %.0f%% of those not "
+                "cut short" % (100.0 * (self.median or 0.0), self.window,
+                               100.0 * (median(self.unblocked) if self.unblocked else 0.0)))
 
 
 class WallLocalizer(object):

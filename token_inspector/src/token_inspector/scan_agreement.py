@@ -14,6 +14,18 @@ return whose end point, seen from the sensor pose, lies within
 ``tolerance`` of an occupied cell's face. It uses the whole scan, not amcl's
 few beams, and a hard tolerance, not amcl's wide Gaussian (sigma_hit 0.2 m),
 so that a wall 30 cm off counts as a miss.
+
+Something the map lacks (a moved wall, a person's feet, another robot) cuts
+beams short: they end in the open, with no wall of the map on their way. A
+wrong estimate's misses mostly cross the map's walls instead. The unblocked
+share leaves the beams cut short out. Measured with token_mission's
+bench_scan_agreement.py on the 7token_round lab map (150 noisy simulated
+scans each, medians): at the truth, both shares 0.98 and 1.00 without a box,
+and with a 15 x 5 cm box the map lacks 0.94-0.95 (p5 0.86-0.88) and still
+1.00; the unblocked share 30 cm off 0.42-0.45, at a kidnapped estimate
+0.29-0.36 (p95 0.61-0.74), 15 cm off 0.85-0.90, but with the yaw 0.15 rad
+off 0.93-0.94: it tells a kidnap or a look-alike, not a small error amcl
+corrects by itself.
 """
 
 import numpy as np
@@ -34,8 +46,10 @@ class ScanAgreement(object):
         if tolerance <= 0.0:
             raise ValueError("the agreement tolerance must be positive, got %r" % tolerance)
         self.field = LikelihoodField(occupied, resolution, origin, max_dist=2.0 * tolerance)
-        # The last entry scores end points off the map: never on a wall.
+        self.tolerance = float(tolerance)
+        # The last entries score points off the map: never on a wall, nor a wall to cross.
         self.on_wall = np.append(self.field.distance.ravel() <= tolerance, False)
+        self.occupied = np.append(np.asarray(occupied, dtype=bool).ravel(), False)
 
     @classmethod
     def from_map(cls, grid, tolerance=0.05):
@@ -51,11 +65,26 @@ class ScanAgreement(object):
         the sensor's frame. Readings outside [range_min, range_max), NaN and
         inf carry no wall and are left out.
         """
+        on_wall, _ = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=False)
+        return float(np.mean(on_wall)) if len(on_wall) else None
+
+    def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max):
+        """fraction over the beams not cut short: a beam that misses the walls counts only when it
+        crosses a wall of the map on its way. None if no beam is left."""
+        on_wall, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
+        counted = on_wall | crossed
+        return float(np.sum(on_wall)) / np.sum(counted) if counted.any() else None
+
+    def _beams(self, sensor_pose, ranges, angles, range_min, range_max, crossings):
+        """Per usable beam: does it end on a wall; does it cross an occupied cell before its last
+        ``tolerance`` (None unless crossings)."""
         ranges, angles = usable_beams(ranges, angles, range_min, range_max, max_beams=0)
-        if len(ranges) == 0:
-            return None
         x, y, yaw = sensor_pose
-        theta = yaw + angles
-        xs = x + ranges * np.cos(theta)
-        ys = y + ranges * np.sin(theta)
-        return float(np.mean(self.on_wall[self.field.cell_indices(xs, ys)]))
+        cos, sin = np.cos(yaw + angles), np.sin(yaw + angles)
+        on_wall = self.on_wall[self.field.cell_indices(x + ranges * cos, y + ranges * sin)]
+        if not crossings or len(ranges) == 0:
+            return on_wall, None
+        steps = np.arange(0.0, float(np.max(ranges)), 0.5 * self.field.resolution)
+        along = steps[None, :] < (ranges - self.tolerance)[:, None]
+        cells = self.field.cell_indices(x + steps[None, :] * cos[:, None], y + steps[None, :] * sin[:, None])
+        return on_wall, np.any(self.occupied[cells] & along, axis=1)

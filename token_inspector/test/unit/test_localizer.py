@@ -261,6 +261,17 @@ def test_lost_when_the_median_of_the_window_falls_below():
     assert not check.update(0.1)           # a fresh window needs 10 first
 
 
+def test_misses_cut_short_by_what_the_map_lacks_do_not_mean_lost():
+    check = LostCheck(min_agreement=0.85, window=10, min_unblocked=0.9)
+    assert not any(check.update(0.8, 0.97) for _ in range(15))     # beside a wall the map lacks
+    assert not check.update(0.8, 0.5)                               # misses across walls begin
+    assert [check.update(0.8, 0.5) for _ in range(4)] == [False, False, False, True]   # half of 10
+    assert check.describe() == ("median 80% of the beams on the map's walls over the last 10 estimates, "
+                                "74% of those not cut short")
+    unmeasured = LostCheck(window=3)
+    assert [unmeasured.update(0.5) for _ in range(3)] == [False, False, True]
+
+
 def test_unmeasured_scans_do_not_count_and_window_zero_never_loses():
     check = LostCheck(window=3)
     assert not any(check.update(share) for share in (None, 0.1, None, 0.1))

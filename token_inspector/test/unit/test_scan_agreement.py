@@ -58,6 +58,20 @@ def test_readings_without_a_return_are_left_out():
     assert agreement().fraction((0.3, 0.1, 0.0), np.zeros(4), np.zeros(4), 0.12, 3.5) is None
 
 
+def test_beams_cut_short_by_what_the_map_lacks_are_left_out_of_the_unblocked_share():
+    # Beams in front of the robot end 0.3 m ahead, on a box the map does not have.
+    ranges, angles = scan_from(0.3, 0.1)
+    ahead = np.abs(angles) < 0.5
+    ranges[ahead] = 0.3 / np.cos(angles[ahead])
+    share = agreement().fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5)
+    unblocked = agreement().unblocked_fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5)
+    assert share < 0.9 and unblocked == 1.0
+    # From a pose across the corridor the misses cross its walls.
+    ranges, angles = scan_from(0.3, 0.1)
+    assert agreement().unblocked_fraction((0.3, -0.15, 0.0), ranges, angles, 0.12, 3.5) < 0.6
+    assert agreement().unblocked_fraction((0.3, 0.1, 0.0), np.zeros(4), np.zeros(4), 0.12, 3.5) is None
+
+
 def test_end_points_off_the_map_do_not_fit():
     ranges, angles = scan_from(0.3, 0.1, walls=(-0.45, 0.45, -0.95, 2.5))
     share = agreement().fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5)
