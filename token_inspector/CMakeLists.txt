@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation nav_msgs)
 
 catkin_python_setup()
 
-add_service_files(FILES GimmeGoal.srv GimmePath.srv GimmePathLength.srv)
+add_service_files(FILES GimmeGoal.srv GimmePath.srv GimmePathLength.srv SkipToken.srv)
 generate_messages(DEPENDENCIES nav_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime nav_msgs)

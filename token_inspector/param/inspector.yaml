@@ -47,6 +47,10 @@ recovery_time: 12.0           # (seed) s of wall following after a move_base fai
 # phase 1's gmapping map of the lab world).
 progress_time: 30.0           # s (0: only move_base's result ends a try)
 progress_distance: 0.5        # m
+# s on one token, localizing again included, before it goes back to the scheduler as unreachable
+# (skip_token_service: it comes again after the others; 0: never). The longest approach measured
+# on the shipped worlds took 230 s (lab, move_base stalled by two tokens at walls).
+give_up_time: 300.0
 
 # WallFollowerRunner (and the WallLocalizer): phase 1's wall follower, farther from the wall
 # so that move_base's next try does not start inside the walls' inflated cost.

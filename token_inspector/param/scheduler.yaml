@@ -3,3 +3,6 @@
 #   replanned from the robot at every request (exact up to 13 tokens);
 # nearest: the seed's strategy, the remaining token with the shortest path first.
 strategy: shortest_tour
+# Reports of a token as unreachable (skip_token_service) before it is given up; a skipped token
+# comes again only when no token skipped fewer times is left.
+max_skips: 2

@@ -13,6 +13,10 @@ yaw] in the world). With ``~max_press`` (s), wall contacts are allowed as long
 as none lasts longer (a start wedged against a wall), else none is. With
 ``~localize_for`` (s) only the start of the localization is judged: in that
 time no press longer than ``~max_press`` and the robot away from its start.
+``~restart`` none kills nothing. ``~blocked`` names tokens a wall the map
+lacks shuts off (with ``~give_up_time`` for the inspector): those must be
+given up, the others visited, and the inspector must stop without Finished,
+saying which it could not reach.
 """
 import math
 import os
@@ -71,6 +75,8 @@ class Phase2(unittest.TestCase):
                                                     default_namespace="/inspector"):
             rosparam.upload_params(namespace, params)
         rospy.set_param("/inspector/shutdown_when_finished", True)
+        if rospy.has_param("~give_up_time"):
+            rospy.set_param("/inspector/give_up_time", rospy.get_param("~give_up_time"))
         return self.launch.launch(roslaunch.core.Node("token_inspector", "inspector", name="inspector",
                                                       output="screen"))
 
@@ -122,8 +128,10 @@ class Phase2(unittest.TestCase):
             return
         restarted, kill_at = False, None
         deadline = rospy.get_time() + TIME_LIMIT
-        while record.finished is None and rospy.get_time() < deadline and not rospy.is_shutdown():
-            if kill_at is None and len(record.visited) >= RESTART_AFTER and record.heading_for_next():
+        while (record.finished is None and record.stopped is None and rospy.get_time() < deadline
+               and not rospy.is_shutdown()):
+            if restart in starts and kill_at is None and len(record.visited) >= RESTART_AFTER \
+                    and record.heading_for_next():
                 kill_at = rospy.get_time() + RESTART_DELAY
             if not restarted and kill_at is not None and rospy.get_time() >= kill_at:
                 processes[restart].stop()
@@ -139,22 +147,30 @@ class Phase2(unittest.TestCase):
               % (record.localized[0] - record.started, error, np.degrees(yaw_error),
                  [name for _, name in record.visited], record.bumps))
         self.assertLess(error, POSITION_TOLERANCE, "seed %d" % self.seed)
-        self.assertTrue(restarted, "the tour ended before the %s restart (seed %d)" % (restart, self.seed))
-        self.assertIsNotNone(record.finished, "no Finished (seed %d)" % self.seed)
+        self.assertTrue(restarted or restart not in starts,
+                        "the tour ended before the %s restart (seed %d)" % (restart, self.seed))
+        blocked = sorted(rospy.get_param("~blocked", []))
+        if blocked:
+            self.assertIsNotNone(record.stopped, "no stop without the blocked tokens (seed %d)" % self.seed)
+            self.assertEqual(sorted(record.given_up), blocked, "given up (seed %d)" % self.seed)
+            self.assertTrue(any(e.startswith(sim_runs.STOPPED) for e in errors), errors)
+        else:
+            self.assertIsNotNone(record.finished, "no Finished (seed %d)" % self.seed)
         names = [name for _, name in record.visited]
-        self.assertEqual(sorted(names), sorted(positions), "each token exactly once (seed %d)"
-                         % self.seed)
+        self.assertEqual(sorted(names), sorted(set(positions) - set(blocked)),
+                         "each token exactly once (seed %d)" % self.seed)
         self.assertEqual(record.unstood_tokens(positions), [],
                          "reported on a token the robot was not on (seed %d): %s"
                          % (self.seed, record.describe_visits(positions)))
-        self.assertTrue(all(t.found for t in read_tokens(self.token_copy)))
+        self.assertEqual(sorted(t.name for t in read_tokens(self.token_copy) if not t.found), blocked)
         max_press = rospy.get_param("~max_press", None)
         if max_press is None:
             self.assertEqual(record.bumps, 0, "wall bumps (seed %d)" % self.seed)
         else:
             print("longest press on a wall %.1f s (%d contact steps)" % (longest_press(contacts), len(contacts)))
             self.assertLessEqual(longest_press(contacts), max_press, "pressed on a wall (seed %d)" % self.seed)
-        self.assertEqual(errors, [], "the inspector logged errors (seed %d)" % self.seed)
+        self.assertEqual([e for e in errors if not e.startswith(sim_runs.STOPPED)], [],
+                         "the inspector logged errors (seed %d)" % self.seed)
 
 
 if __name__ == "__main__":

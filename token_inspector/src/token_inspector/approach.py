@@ -5,19 +5,22 @@ The inspector's drive to a token as plain Python. Each control step,
 returns the orders the node carries out, in order:
 
 - ``(VISITED, evidence)``: the robot stands on the token (stop, end the goal);
+- ``(UNREACHED,)``: ``give_up_time`` has passed since ``start`` without a
+  visit (a moved wall may have shut the token off): report it and go on;
 - ``(RELOCALIZE,)``: the scans stopped fitting the map, localize again and
   ``restart``;
 - while the robot is blind (an input it drives on is missing): ``(END_GOAL,)``
   once and a standstill; move_base gets the goal again when it sees again;
 - ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action;
 - ``(COMMAND, linear, angular)``: cmd_vel from the wall follower;
-- ``(WARN, text)``, ``(DEBUG, text)``: log lines.
+- ``(INFO, text)``, ``(WARN, text)``, ``(DEBUG, text)``: log lines (the first
+  step's begin with what ``start`` has to say of the token's approach point).
 """
 
 from token_inspector import runners
 
-VISITED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, WARN, DEBUG = (
-    "visited", "relocalize", "send_goal", "end_goal", "command", "warn", "debug")
+VISITED, UNREACHED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, INFO, WARN, DEBUG = (
+    "visited", "unreached", "relocalize", "send_goal", "end_goal", "command", "info", "warn", "debug")
 
 
 def approach_target(free_space, goal):
@@ -45,21 +48,27 @@ def approach_target(free_space, goal):
 
 
 class TokenApproach(object):
-    """Drives to token ``name`` at ``goal`` through ``target`` (its approach point).
+    """Drives to token ``name`` at ``goal`` through ``target`` (its approach point, approach_target).
 
-    move_base_runner: a runners.MoveBaseRunner; wall_runner: a runners.WallFollowerRunner.
+    move_base_runner: a runners.MoveBaseRunner; wall_runner: a runners.WallFollowerRunner;
+    give_up_time: s from start to UNREACHED, localizing again included (0: never).
     """
 
-    def __init__(self, move_base_runner, wall_runner):
+    def __init__(self, move_base_runner, wall_runner, give_up_time=0.0):
         self.move_base_runner = move_base_runner
         self.wall_runner = wall_runner
-        self.name = self.goal = self.target = None
+        self.give_up_time = float(give_up_time)
+        self.name = self.goal = self.target = self.started = None
+        self.notes = []         # log orders for the next step
         self.backup = False     # the wall follower drives from now on
         self.last = None        # the runner's previous decision
         self.blind = False      # standing still until the inputs are back
 
-    def start(self, name, goal, target):
-        self.name, self.goal, self.target = name, goal, target
+    def start(self, name, goal, free_space, now):
+        """Token name at goal (x, y) from time now (s); free_space as approach_target takes it."""
+        self.target, note = approach_target(free_space, goal)
+        self.name, self.goal, self.started = name, goal, now
+        self.notes = [] if note is None else [(INFO if self.target != goal else WARN, "token %d %s" % (name, note))]
         self.restart()
 
     def restart(self):
@@ -76,6 +85,10 @@ class TokenApproach(object):
         verdict. percepts(): the wall follower's Percepts. blind: an input
         the robot drives on is missing.
         """
+        notes, self.notes = self.notes, []
+        return notes + self._step(now, on_token, lost, percepts, blind)
+
+    def _step(self, now, on_token, lost, percepts, blind):
         if blind or self.blind:
             orders = [] if self.blind else [(END_GOAL,)]
             self.blind = blind
@@ -91,6 +104,8 @@ class TokenApproach(object):
             return [(END_GOAL,), (VISITED, evidence)]
         if lost:
             return [(END_GOAL,), (RELOCALIZE,)]
+        if 0.0 < self.give_up_time < now - self.started:
+            return [(END_GOAL,), (UNREACHED,)]
         if self.backup:
             return self._wall_step(percepts())
         orders = [] if action == self.last else [(DEBUG, "token %d: %s" % (self.name, action))]

@@ -18,7 +18,7 @@ from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from std_srvs.srv import Empty
-from token_inspector.srv import GimmeGoal
+from token_inspector.srv import GimmeGoal, SkipToken
 from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
@@ -146,21 +146,38 @@ def call_when_available(name, service_class, before_try=lambda: None, **request)
     raise rospy.ROSInterruptException("shutdown while waiting for %s" % name)
 
 
-def scheduled_tokens(before_try):
-    """The scheduler's tokens, (name, (x, y)) one at a time, until it answers that all are found.
+class Schedule(object):
+    """The scheduler's tokens, (name, (x, y)) one at a time, until it answers that none is left.
 
-    Asking for the next reports the one before as found. A scheduler that
-    goes away mid-tour is waited for and asked again with the same report:
-    it keeps the found flags in its token file, so a restarted one resumes
-    without revisiting. before_try as in call_when_available.
+    Asking for the next reports the one before as found, unless it was
+    ``skip``-ped (reported unreachable). A scheduler that goes away mid-tour
+    is waited for and asked again with the same report: it keeps the found
+    flags in its token file, so a restarted one resumes without revisiting.
+    before_try as in call_when_available. given_up: the tokens the scheduler
+    gave up, in that order.
     """
-    found = NOTHING_FOUND
-    while True:
-        answer = call_when_available("give_goals_service", GimmeGoal, before_try, id_found=found)
-        if answer.id == NOTHING_FOUND:
-            return
-        yield answer.id, (answer.x, answer.y)
-        found = answer.id
+
+    def __init__(self, before_try):
+        self.before_try = before_try
+        self.given_up = []
+        self._report = NOTHING_FOUND
+
+    def __iter__(self):
+        while True:
+            answer = call_when_available("give_goals_service", GimmeGoal, self.before_try, id_found=self._report)
+            if answer.id == NOTHING_FOUND:
+                return
+            self._report = answer.id
+            yield answer.id, (answer.x, answer.y)
+
+    def skip(self, name, tried):
+        """Report token name, tried for ``tried`` s, unreachable instead of found."""
+        self._report = NOTHING_FOUND
+        given_up = call_when_available("skip_token_service", SkipToken, self.before_try, id_skipped=name).given_up
+        rospy.logwarn("inspector: token %d not reached in %.0f s; %s", name, tried,
+                      "the scheduler gave it up" if given_up else "trying the others first")
+        if given_up:
+            self.given_up.append(name)
 
 
 def clear_costmaps():
@@ -265,8 +282,9 @@ class MoveBaseClient(object):
 class Outputs(object):
     """What the inspector says besides goals: ``cmd_vel``, its ``~phase``, its ``~tokens`` in rviz."""
 
-    def __init__(self, frame_id):
+    def __init__(self, frame_id, exit_when_finished):
         self.frame_id = frame_id
+        self.exit_when_finished = exit_when_finished
         self.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
         # The mission's phase (localizing, touring, done), for progress displays and recorders.
         self.phase_pub = rospy.Publisher("~phase", String, queue_size=1, latch=True)
@@ -298,13 +316,18 @@ class Outputs(object):
                                           (r, g, b, 1.0), self.frame_id, rospy.Time.now()))
         self.marker_pub.publish(markers)
 
-    def finished(self, exit_now):
-        """All tokens visited: stand still, say Finished; exit_now, or stay until Ctrl-C."""
+    def finished(self, given_up=()):
+        """No token left: stand still, say Finished (all visited) or which were given up; exit when
+        exit_when_finished, else stay until Ctrl-C."""
         self.stop()
         self.phase("done")
-        rospy.loginfo("Finished")
-        print("Finished", flush=True)
-        if exit_now:
+        if given_up:
+            rospy.logerr("inspector: stopped without tokens %s: the robot could not reach them (a wall moved?)",
+                         ", ".join(map(str, given_up)))
+        else:
+            rospy.loginfo("Finished")
+            print("Finished", flush=True)
+        if self.exit_when_finished:
             rospy.sleep(FAREWELL)   # publishing is asynchronous: "done" gets time to reach the subscribers
         else:
             rospy.spin()

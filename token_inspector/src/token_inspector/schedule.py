@@ -13,6 +13,11 @@ Strategies:
 - ``nearest``: the seed's choice, the remaining token closest to the robot
   (then greedily on from there, which only matters for ``plan``).
 
+A token the robot could not reach is reported skipped (``skip``): it is
+handed out again only when no token skipped fewer times is left, and after
+``max_skips`` reports it is given up, so that a token a moved wall has shut
+off is reported rather than driven at forever.
+
 The found state lives in the token file's own ``found`` field, written
 atomically (token_registry.write_tokens) every time a token is found:
 the file the contract already defines carries it, so there is no second file
@@ -59,15 +64,20 @@ class Scheduler(object):
         or a point off the map.
     save(tokens): called with the updated token list after every change of
         the found flags (None: keep them in memory only).
+    max_skips: reports of a token as unreachable before it is given up.
     """
 
-    def __init__(self, tokens, path_length, strategy="shortest_tour", save=None):
+    def __init__(self, tokens, path_length, strategy="shortest_tour", save=None, max_skips=2):
         if strategy not in STRATEGIES:
             raise ValueError("unknown strategy %r (use one of %s)" % (strategy, ", ".join(STRATEGIES)))
+        if max_skips < 1:
+            raise ValueError("max_skips must be at least 1, got %r" % max_skips)
         self.tokens = list(tokens)
         self.path_length = path_length
         self.strategy = strategy
         self.save = save
+        self.max_skips = int(max_skips)
+        self.skips = {}     # token name -> times reported unreachable
         # Ask for each token's length to itself: the path-length source
         # rejects the tokens it can never lead to (in a wall, off the map).
         self.skipped = {}
@@ -86,17 +96,30 @@ class Scheduler(object):
         self._costs = 0.5 * (lengths + lengths.T) if len(valid) else lengths.reshape(0, 0)
 
     def remaining(self):
-        """The valid tokens not found yet, in file order."""
-        return [token for token in self._valid if not token.found]
+        """The valid tokens neither found nor given up yet, in file order."""
+        return [token for token in self._valid if not token.found and not self.given_up(token.name)]
+
+    def given_up(self, name):
+        return self.skips.get(name, 0) >= self.max_skips
+
+    def _position(self, name):
+        """Index of token name in tokens; ScheduleError for an unknown name."""
+        for i, token in enumerate(self.tokens):
+            if token.name == name:
+                return i
+        raise ScheduleError("unknown token id %d (known: %s)"
+                            % (name, ", ".join(str(n) for n in sorted(t.name for t in self.tokens))))
+
+    def skip(self, name):
+        """Token name could not be reached; True when that gives it up. ScheduleError for an unknown name."""
+        self._position(name)
+        self.skips[name] = self.skips.get(name, 0) + 1
+        return self.given_up(name)
 
     def mark_found(self, name):
         """Mark token name found (again is harmless); ScheduleError for an unknown name."""
-        for i, token in enumerate(self.tokens):
-            if token.name == name:
-                break
-        else:
-            raise ScheduleError("unknown token id %d (known: %s)"
-                                % (name, ", ".join(str(n) for n in sorted(t.name for t in self.tokens))))
+        i = self._position(name)
+        token = self.tokens[i]
         if token.found:
             return
         self.tokens[i] = token._replace(found=True)
@@ -114,6 +137,8 @@ class Scheduler(object):
         remaining = self.remaining()
         if not remaining:
             return []
+        fewest = min(self.skips.get(token.name, 0) for token in remaining)
+        remaining = [token for token in remaining if self.skips.get(token.name, 0) == fewest]
         try:
             start = np.array([self.path_length(robot_xy[0], robot_xy[1], token.name)
                               for token in remaining])
@@ -135,7 +160,8 @@ class Scheduler(object):
         return [tokens[i] for i in order]
 
     def next_goal(self, robot_xy, id_found=NOTHING_FOUND):
-        """Mark id_found (unless -1) and return the next token to visit, None when all are found.
+        """Mark id_found (unless -1) and return the next token to visit, None when none is left
+        (all found or given up).
 
         An unknown id_found raises ScheduleError before anything changes.
         """

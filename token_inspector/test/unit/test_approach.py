@@ -2,8 +2,8 @@
 import math
 
 from token_detector.percepts import Percepts, WallPoint
-from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, RELOCALIZE, SEND_GOAL, VISITED, WARN,
-                                      TokenApproach, approach_target)
+from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, INFO, RELOCALIZE, SEND_GOAL, UNREACHED, VISITED,
+                                      WARN, TokenApproach, approach_target)
 from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
 
 GOAL, TARGET = (2.0, 1.0), (2.0, 0.9)
@@ -14,10 +14,17 @@ def beside_a_wall():
                     left_wall=WallPoint(0.3, math.pi / 2), pose=(0.0, 0.0, 0.0))
 
 
-def started(max_failures=3, recovery_time=12.0):
+class Beside(object):
+    """A GeodesicMap's approach_point that puts every token's target at TARGET."""
+
+    def approach_point(self, x, y):
+        return TARGET
+
+
+def started(max_failures=3, recovery_time=12.0, give_up_time=0.0):
     approach = TokenApproach(MoveBaseRunner(max_failures=max_failures, recovery_time=recovery_time),
-                             WallFollowerRunner())
-    approach.start(4, GOAL, TARGET)
+                             WallFollowerRunner(), give_up_time)
+    approach.start(4, GOAL, Beside(), 0.0)
     return approach
 
 
@@ -52,6 +59,15 @@ def test_the_goal_goes_to_move_base_once_then_it_drives():
 def test_standing_on_the_token_ends_the_goal_and_reports_the_visit():
     approach = driving(started())
     assert step(approach, 0.1, on_token=("pixy", 0.05)) == [(END_GOAL,), (VISITED, ("pixy", 0.05))]
+
+
+def test_a_token_not_reached_in_give_up_time_is_reported_unreached():
+    approach = driving(started(give_up_time=300.0))
+    assert kinds(step(approach, 299.0)) == []
+    assert step(approach, 300.5) == [(END_GOAL,), (UNREACHED,)]
+    assert step(approach, 300.6, on_token=("base", 300.6)) == [(END_GOAL,), (VISITED, ("base", 300.6))]
+    never = driving(started())
+    assert UNREACHED not in kinds(step(never, 1e6))
 
 
 def test_a_lost_localization_ends_the_goal_and_asks_to_localize_again():
@@ -129,3 +145,13 @@ def test_the_target_is_the_token_unless_it_lies_too_close_to_a_wall():
 def test_a_token_the_robot_cannot_get_near_goes_to_move_base_as_it_is_with_the_reason():
     target, note = approach_target(FreeSpace(), (-0.5, 2.0))
     assert target == (-0.5, 2.0) and "no free space" in note and "as it is" in note
+
+
+def test_the_first_step_says_where_the_target_lies():
+    approach = TokenApproach(MoveBaseRunner(), WallFollowerRunner())
+    for goal, level in (((0.95, 2.0), INFO), ((-0.5, 2.0), WARN), ((1.5, 2.0), None)):
+        approach.start(3, goal, FreeSpace(), 0.0)
+        first, second = step(approach, 0.0), step(approach, 0.1)
+        notes = [order for order in first + second if order[0] in (INFO, WARN)]
+        assert [kind for kind, _ in notes] == ([level] if level else [])
+        assert all(text.startswith("token 3 ") for _, text in notes)

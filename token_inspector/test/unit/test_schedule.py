@@ -50,6 +50,24 @@ def test_replans_from_where_the_robot_is():
     assert [t.name for t in scheduler.plan((3.1, 0.0))] == [7, 6, 5, 8]
 
 
+def test_a_skipped_token_comes_again_after_the_others_and_is_given_up_at_max_skips():
+    tokens = line_tokens()
+    scheduler = Scheduler(tokens, straight_lines(tokens), max_skips=2)
+    assert scheduler.next_goal((0.0, 0.0)).name == 8
+    assert not scheduler.skip(8)                        # shut off by a moved wall, say
+    assert scheduler.next_goal((-1.0, 0.0)).name == 5   # the others first, though 8 is nearest
+    for found, position in ((5, (1.0, 0.0)), (6, (2.0, 0.0))):
+        assert scheduler.next_goal(position, found).name == found + 1
+    assert scheduler.next_goal((3.0, 0.0), 7).name == 8     # then 8 once more
+    assert scheduler.skip(8) and scheduler.given_up(8)
+    assert scheduler.next_goal((3.0, 0.0)) is None and scheduler.remaining() == []
+    assert not scheduler.tokens[3].found
+    with pytest.raises(ScheduleError, match="unknown token id 9"):
+        scheduler.skip(9)
+    with pytest.raises(ValueError, match="max_skips"):
+        Scheduler(tokens, straight_lines(tokens), max_skips=0)
+
+
 def test_found_state_survives_a_restart(tmp_path):
     path = str(tmp_path / "tokens.json")
     write_tokens(path, line_tokens())

@@ -68,6 +68,8 @@ LOCALIZED = re.compile(r"inspector: localized at \((\S+), (\S+), (\S+)\) at t=(\
 ON_TOKEN = re.compile(r"inspector: on token (\d+) \(\w+ at t=(\S+) s\)")
 VISITED = re.compile(r"inspector: token (\d+) visited")
 NEXT_TOKEN = re.compile(r"inspector: next token (\d+) at")
+GIVEN_UP = re.compile(r"inspector: token (\d+) not reached in \S+ s; the scheduler gave it up")
+STOPPED = "inspector: stopped without tokens"
 
 
 def map_distances(map_yaml, token_file):
@@ -252,7 +254,9 @@ class RunRecord(object):
         self.on_token = []     # (stamp of the evidence, name)
         self.visited = []      # (stamp, name)
         self.goals = []        # (stamp, name) of each token the scheduler gave
-        self.finished = None
+        self.finished = None   # stamp of Finished (every token visited)
+        self.stopped = None    # stamp of the inspector's end without some tokens
+        self.given_up = []     # names of the tokens the scheduler gave up
         self.bumps = 0
 
     def add_truth(self, stamp, world_pose):
@@ -277,8 +281,13 @@ class RunRecord(object):
         match = NEXT_TOKEN.search(text)
         if match:
             self.goals.append((stamp, int(match.group(1))))
+        match = GIVEN_UP.search(text)
+        if match:
+            self.given_up.append(int(match.group(1)))
         if text.strip() == "Finished" and self.finished is None:
             self.finished = stamp
+        if text.startswith(STOPPED) and self.stopped is None:
+            self.stopped = stamp
 
     def heading_for_next(self):
         """Has the scheduler given a goal since the last visit (and so heard of that visit)?"""

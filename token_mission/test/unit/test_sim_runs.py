@@ -51,6 +51,15 @@ def test_only_the_first_localization_counts_and_visits_and_finished_are_read():
     assert record.driven(2.0, 9.0) == pytest.approx(1.4)
 
 
+def test_tokens_given_up_and_a_stop_without_them_are_read():
+    record = RunRecord()
+    record.add_log(70.0, "inspector: token 10 not reached in 60 s; trying the others first")
+    record.add_log(200.0, "inspector: token 10 not reached in 60 s; the scheduler gave it up")
+    assert record.given_up == [10] and record.stopped is None
+    record.add_log(200.1, "inspector: stopped without tokens 10: the robot could not reach them (a wall moved?)")
+    assert record.stopped == 200.1 and record.finished is None
+
+
 def test_found_tokens_are_judged_against_the_nearest_true_token_in_the_map_frame():
     class World(object):
         tokens = [Token(0, 2.0, 1.0), Token(1, 1.0, 3.0, yaw=0.5)]
