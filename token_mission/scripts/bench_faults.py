@@ -114,8 +114,10 @@ def phase2_row(fault, seed, lab_map, out):
     elif r["finished"] and not lost and not r.get("unstood"):
         outcome = "finished %.0f s" % (r["localization_time"] + r["tour_time"])
     else:
-        outcome = "failed: %d/%d visited%s" % (len(set(r["visited"])), len(r["tokens"]),
-                                               ", %d not on the token" % len(r["unstood"]) if r.get("unstood") else "")
+        outcome = "failed: %d/%d visited%s%s" % (
+            len(set(r["visited"])), len(r["tokens"]),
+            ", %d not on the token" % len(r["unstood"]) if r.get("unstood") else "",
+            ", gave up %s" % ", ".join(map(str, r["given_up"])) if r.get("given_up") else "")
     return {"outcome": outcome, "lost": lost, "duplicated": twice, "bumps": r["bumps"],
             "longest_press": r["longest_press"]}
 

@@ -149,12 +149,13 @@ def monitor(args):
             [m.header.stamp.to_sec(), m.angle_min, m.angle_increment, m.range_min, m.range_max,
              [round(r, 4) for r in m.ranges]]), queue_size=100)
     # Sim time from the truth's stamps: this node may start before roslaunch sets /use_sim_time.
-    while not rospy.is_shutdown() and record.finished is None and (
+    # The inspector ends with Finished, or stops without the tokens it gave up.
+    while not rospy.is_shutdown() and record.finished is None and record.stopped is None and (
             not record.truth or record.truth[-1][0] - record.started < args.time_limit):
         time.sleep(0.2)
     figures = {"finished": record.finished is not None, "bumps": record.bumps, "bumps_at": bumps_at,
                "longest_press": longest_press([t for t, _, _ in bumps_at]),
-               "visited": sorted(name for _, name in record.visited),
+               "visited": sorted(name for _, name in record.visited), "given_up": sorted(record.given_up),
                "tokens": sorted(distances.positions)}
     if record.localized is not None:
         error, _ = record.localization_error()
