@@ -252,7 +252,7 @@ class MoveBaseClient(object):
             self.seq += 1
             seq = self.seq
             self.evidence.forget(FEEDBACK)
-            self.runner.sent()
+            self.runner.sent(rospy.get_time())
         self.client.send_goal(move_base_goal((target[0], target[1], 0.0), self.frame_id, rospy.Time.now()),
                               done_cb=functools.partial(self._on_done, seq),
                               feedback_cb=functools.partial(self._on_feedback, seq))

@@ -7,7 +7,10 @@ goal tolerance is about its pose, not about standing on the paper) or
 move_base reports success; on any other result, or when the robot has not
 come ``progress_distance`` from where it was for ``progress_time`` s while
 move_base drives (DWA can shuttle back and forth at a corner for minutes
-before move_base's own recoveries give up), count a failure and let the
+before move_base's own recoveries give up), or when no feedback came for
+``progress_time`` s after sending (a move_base that died or restarted has
+lost the goal, and one sent while it was down is never acknowledged),
+count a failure and let the
 wall follower drive for ``recovery_time`` s, so that the next try starts
 from somewhere else; after ``max_failures`` consecutive failures give up
 on move_base for this goal, and the node runs the ``WallFollowerRunner``
@@ -72,8 +75,9 @@ class MoveBaseRunner(object):
     max_failures: consecutive failed tries before giving up (seed: 10).
     recovery_time: s the wall follower drives after a failure (seed: 12).
     progress_time, progress_distance: a try fails when the feedback pose has
-    not come progress_distance (m) from where it was progress_time (s) ago
-    (progress_time 0: only move_base's result counts).
+    not come progress_distance (m) from where it was progress_time (s) ago,
+    or no feedback came in the progress_time after sending (progress_time 0:
+    only move_base's result counts).
     """
 
     def __init__(self, reach_distance=0.04, max_failures=10, recovery_time=12.0,
@@ -91,17 +95,19 @@ class MoveBaseRunner(object):
         self._state = None
         self._recover_until = None
         self._anchor = None    # (x, y, time) the robot has to get progress_distance from
+        self._sent_at = None
 
     def start(self, goal_xy):
         """A new goal (map x, y): the next step sends it."""
         self.goal = (float(goal_xy[0]), float(goal_xy[1]))
         self._state = SEND_GOAL
 
-    def sent(self):
-        """The node has sent the goal."""
+    def sent(self, now):
+        """The node has sent the goal at time now (s)."""
         if self._state == SEND_GOAL:
             self._state = WAIT
             self._anchor = None
+            self._sent_at = float(now)
 
     def on_feedback(self, base_xy, now):
         """move_base's feedback pose (map x, y) at time now (s) while the goal is active."""
@@ -144,9 +150,10 @@ class MoveBaseRunner(object):
         """What to do at time now (s): one of SEND_GOAL, WAIT, RECOVER, REACHED, GAVE_UP."""
         if self._state == RECOVER and now >= self._recover_until:
             self._state = SEND_GOAL
-        elif (self._state == WAIT and self.progress_time > 0.0 and self._anchor is not None
-              and now - self._anchor[2] >= self.progress_time):
-            self.fail(now, stalled=True)
+        elif self._state == WAIT and self.progress_time > 0.0:
+            since = self._sent_at if self._anchor is None else self._anchor[2]
+            if now - since >= self.progress_time:
+                self.fail(now, stalled=True)
         return self._state
 
 

@@ -21,8 +21,9 @@ class Beside(object):
         return TARGET
 
 
-def started(max_failures=3, recovery_time=12.0, give_up_time=0.0):
-    approach = TokenApproach(MoveBaseRunner(max_failures=max_failures, recovery_time=recovery_time),
+def started(max_failures=3, recovery_time=12.0, give_up_time=0.0, progress_time=30.0):
+    approach = TokenApproach(MoveBaseRunner(max_failures=max_failures, recovery_time=recovery_time,
+                                            progress_time=progress_time),
                              WallFollowerRunner(), give_up_time)
     approach.start(4, GOAL, Beside(), 0.0)
     return approach
@@ -35,7 +36,7 @@ def step(approach, now, on_token=None, lost=False, blind=False):
 def driving(approach):
     """The approach once move_base has its goal (sent at t = 0)."""
     step(approach, 0.0)
-    approach.move_base_runner.sent()
+    approach.move_base_runner.sent(0.0)
     return approach
 
 
@@ -52,7 +53,7 @@ def kinds(orders):
 def test_the_goal_goes_to_move_base_once_then_it_drives():
     approach = started()
     assert (SEND_GOAL, TARGET) in step(approach, 0.0)
-    approach.move_base_runner.sent()
+    approach.move_base_runner.sent(0.0)
     assert kinds(step(approach, 0.1)) == []          # move_base drives: nothing to do
 
 
@@ -62,11 +63,12 @@ def test_standing_on_the_token_ends_the_goal_and_reports_the_visit():
 
 
 def test_a_token_not_reached_in_give_up_time_is_reported_unreached():
-    approach = driving(started(give_up_time=300.0))
+    # progress_time 0: move_base drives on for the whole time, its result alone would end a try
+    approach = driving(started(give_up_time=300.0, progress_time=0.0))
     assert kinds(step(approach, 299.0)) == []
     assert step(approach, 300.5) == [(END_GOAL,), (UNREACHED,)]
     assert step(approach, 300.6, on_token=("base", 300.6)) == [(END_GOAL,), (VISITED, ("base", 300.6))]
-    never = driving(started())
+    never = driving(started(progress_time=0.0))
     assert UNREACHED not in kinds(step(never, 1e6))
 
 

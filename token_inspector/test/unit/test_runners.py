@@ -14,7 +14,7 @@ def sent_runner(**kwargs):
     runner = MoveBaseRunner(**kwargs)
     runner.start((2.0, 1.0))
     assert runner.step(0.0) == SEND_GOAL
-    runner.sent()
+    runner.sent(0.0)
     assert runner.step(0.0) == WAIT
     return runner
 
@@ -49,16 +49,16 @@ def test_gives_up_after_consecutive_failures_only():
         runner.on_result(False, now)
         now += 1.0
         assert runner.step(now) == SEND_GOAL
-        runner.sent()
+        runner.sent(now)
     runner.on_result(True, now)          # a success in between resets the count
     runner.start((0.0, 0.0))
     for _ in range(2):
         runner.step(now)
-        runner.sent()
+        runner.sent(now)
         runner.on_result(False, now)
         now += 1.0
     assert runner.step(now) == SEND_GOAL
-    runner.sent()
+    runner.sent(now)
     runner.on_result(False, now)
     assert runner.step(now + 100.0) == GAVE_UP
 
@@ -83,6 +83,17 @@ def test_a_try_without_progress_fails():
     assert runner.step(42.0) == SEND_GOAL
 
 
+def test_a_goal_nobody_answers_fails():
+    """move_base died (or was restarting) when the goal went out: no feedback ever comes."""
+    runner = sent_runner(progress_time=30.0, recovery_time=12.0)
+    assert runner.step(29.9) == WAIT
+    assert runner.step(30.0) == RECOVER and runner.stalled
+    assert runner.step(42.0) == SEND_GOAL
+    runner.sent(42.0)
+    runner.on_feedback((1.0, 0.5), 43.0)   # the restarted move_base took the goal
+    assert runner.step(72.0) == WAIT
+
+
 def test_a_slow_but_steady_try_goes_on():
     runner = sent_runner(progress_time=30.0, progress_distance=0.5)
     for i in range(1200):   # 0.02 m/s: 0.5 m every 25 s
@@ -96,7 +107,7 @@ def test_a_visit_while_move_base_drives_is_a_success():
     runner.on_result(False, 0.0)
     assert runner.failures == 1
     runner.step(1.0)
-    runner.sent()
+    runner.sent(1.0)
     runner.visited()   # the Pixy saw the token before move_base arrived
     assert runner.step(1.0) == REACHED and runner.failures == 0
 
