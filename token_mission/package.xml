@@ -27,6 +27,7 @@
   <exec_depend>token_inspector</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rosparam</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rviz</test_depend>

@@ -2,9 +2,12 @@
 """Rostest: phase 2 from a random kidnapped start, judged by the simulator's truth.
 
 Teleports the robot, then starts scheduler_server (on a temporary copy of
-the token file) and the inspector. Kills ``~restart`` (scheduler_server or
-inspector) after the second visited token, once the inspector drives to the
-next, and starts it again (a restarted inspector localizes anew). Checks: the localized estimate within
+the token file) and the inspector. Kills the nodes ``~restart`` names
+(space-separated: scheduler_server, inspector, amcl, move_base, pathfinder) after the
+second visited token, once the inspector drives to the next, and starts
+them again as roslaunch's respawn would: the same node under the same name,
+its parameters still on the server (a restarted inspector localizes anew;
+amcl starts from the pose it last saved there). Checks: the localized estimate within
 5 cm of the truth, every token reported visited exactly once with the true
 robot standing on it, Finished logged, no bump, no error logged by the
 inspector. ``~seed`` picks the start pose (-1: a new one every run; the
@@ -35,6 +38,7 @@ from geometry_msgs.msg import PointStamped, Pose2D, PoseStamped
 from rosgraph_msgs.msg import Log
 
 import roslaunch
+import rosnode
 from current_pos.conversions import planar_from_pose
 from labyrinth_sim.world_loaders import load_world
 from map_files.token_file import read_tokens
@@ -80,6 +84,9 @@ class Phase2(unittest.TestCase):
         return self.launch.launch(roslaunch.core.Node("token_inspector", "inspector", name="inspector",
                                                       output="screen"))
 
+    def start_node(self, package, name):
+        return self.launch.launch(roslaunch.core.Node(package, name, name=name, output="screen"))
+
     def test_phase2(self):
         world = load_world(self.map, tokens_path=self.tokens)
         distances = sim_runs.map_distances(self.map, self.tokens)
@@ -114,9 +121,14 @@ class Phase2(unittest.TestCase):
         record.bumps = 0   # contacts before the teleport are not the mission's
         del contacts[:]
 
-        starts = {"scheduler_server": self.start_scheduler, "inspector": self.start_inspector}
-        restart = rospy.get_param("~restart", "scheduler_server")
-        processes = dict((name, start()) for name, start in starts.items())
+        starts = {"scheduler_server": self.start_scheduler, "inspector": self.start_inspector,
+                  "amcl": lambda: self.start_node("amcl", "amcl"),
+                  "move_base": lambda: self.start_node("move_base", "move_base"),
+                  "pathfinder": lambda: None}   # find_path.launch respawns it
+        restart = [name for name in rospy.get_param("~restart", "scheduler_server").split() if name != "none"]
+        self.assertTrue(set(restart) <= set(starts), "~restart: unknown node in %s" % restart)
+        for name in ("scheduler_server", "inspector"):
+            starts[name]()
         localize_for = rospy.get_param("~localize_for", None)
         if localize_for is not None:
             rospy.sleep(localize_for)
@@ -130,13 +142,16 @@ class Phase2(unittest.TestCase):
         deadline = rospy.get_time() + TIME_LIMIT
         while (record.finished is None and record.stopped is None and rospy.get_time() < deadline
                and not rospy.is_shutdown()):
-            if restart in starts and kill_at is None and len(record.visited) >= RESTART_AFTER \
+            if restart and kill_at is None and len(record.visited) >= RESTART_AFTER \
                     and record.heading_for_next():
                 kill_at = rospy.get_time() + RESTART_DELAY
             if not restarted and kill_at is not None and rospy.get_time() >= kill_at:
-                processes[restart].stop()
+                _, failed = rosnode.kill_nodes(["/" + name for name in restart])
+                self.assertEqual(failed, [], "could not kill %s" % failed)
+                print("killed %s at %.1f s" % (" and ".join(restart), rospy.get_time()))
                 rospy.sleep(2.0)
-                processes[restart] = starts[restart]()
+                for name in restart:
+                    starts[name]()
                 restarted = True
             rospy.sleep(0.1)
 
@@ -147,8 +162,8 @@ class Phase2(unittest.TestCase):
               % (record.localized[0] - record.started, error, np.degrees(yaw_error),
                  [name for _, name in record.visited], record.bumps))
         self.assertLess(error, POSITION_TOLERANCE, "seed %d" % self.seed)
-        self.assertTrue(restarted or restart not in starts,
-                        "the tour ended before the %s restart (seed %d)" % (restart, self.seed))
+        self.assertTrue(restarted or not restart,
+                        "the tour ended before the %s restart (seed %d)" % (" and ".join(restart), self.seed))
         blocked = sorted(rospy.get_param("~blocked", []))
         if blocked:
             self.assertIsNotNone(record.stopped, "no stop without the blocked tokens (seed %d)" % self.seed)
