@@ -63,10 +63,12 @@ class LikelihoodField(object):
     def cell_indices(self, xs, ys):
         """Flat indices into the field for world points; off-map points get the last slot."""
         x0, y0, yaw = self.origin
-        c, s = math.cos(yaw), math.sin(yaw)
         dx, dy = xs - x0, ys - y0
-        cols = np.floor((c * dx + s * dy) / self.resolution).astype(np.int64)
-        rows = np.floor((-s * dx + c * dy) / self.resolution).astype(np.int64)
+        if yaw != 0.0:   # map_server maps have none; the turn costs as much as the rest
+            c, s = math.cos(yaw), math.sin(yaw)
+            dx, dy = c * dx + s * dy, -s * dx + c * dy
+        cols = np.floor(dx / self.resolution).astype(np.int64)
+        rows = np.floor(dy / self.resolution).astype(np.int64)
         rows_n, cols_n = self.shape
         inside = (rows >= 0) & (rows < rows_n) & (cols >= 0) & (cols < cols_n)
         return np.where(inside, rows * cols_n + cols, rows_n * cols_n)
@@ -79,9 +81,11 @@ class LikelihoodField(object):
         sensor frame.
         """
         poses = np.asarray(poses, dtype=float)
-        theta = poses[:, 2:3] + angles[None, :]
-        xs = poses[:, 0:1] + ranges[None, :] * np.cos(theta)
-        ys = poses[:, 1:2] + ranges[None, :] * np.sin(theta)
+        # End points in the sensor frame, turned by each pose's yaw: a cos and sin per pose, not per beam.
+        bx, by = ranges * np.cos(angles), ranges * np.sin(angles)
+        c, s = np.cos(poses[:, 2:3]), np.sin(poses[:, 2:3])
+        xs = poses[:, 0:1] + c * bx - s * by
+        ys = poses[:, 1:2] + s * bx + c * by
         return self._log_table[self.cell_indices(xs, ys)]
 
 
