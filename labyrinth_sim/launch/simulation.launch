@@ -9,6 +9,7 @@
   <arg name="sensors" default="[odom, truth, scan, camera, pixy]" doc="Sensors to simulate, a YAML list"/>
   <arg name="publish_world_tf" default="false" doc="Publish the true sim_world -> odom transform (only without SLAM or localization, which own map -> odom)"/>
   <arg name="faults" default="[]" doc="Faults to inject, a YAML list such as [{kind: lidar_silent, start: 30, duration: 5}] (kinds and their parameters: labyrinth_sim/faults.py); more at run time on /sim/fault"/>
+  <arg name="robots" default="[]" doc="A team instead of one robot at the world's start, a YAML list such as [{name: tb3_0, x: 1.0, y: 1.5, yaw: 0.0}, ...]: each robot's topics in its namespace, its frames prefixed (tb3_0/odom), its truth under /sim/NAME/"/>
   <arg name="open_rviz" default="false" doc="Open rviz with the simulator view"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -23,6 +24,7 @@
     <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
     <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
+    <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>
   </node>
 
   <node if="$(arg open_rviz)" pkg="rviz" type="rviz" name="rviz_simulation"

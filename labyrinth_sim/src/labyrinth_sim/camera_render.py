@@ -15,6 +15,10 @@ With all walls of one height and the camera below their top (0.15 m against
 0.20 m on the Burger), the first wall along an azimuth is the only one a
 pixel can see. A camera above the wall top would see over the first wall onto
 the floor; a second wall behind it is then not drawn.
+
+Other robots of a team show only as their markers: an upright coloured
+cylinder about each body's centre (MARKER_*), cast per azimuth bin as the
+walls are, in front of whatever wall or floor lies behind it.
 """
 
 import cv2
@@ -32,6 +36,11 @@ WALL_MIN_SHADE = 0.78            # a wall seen edge-on, relative to head-on
 BACKGROUND, FLOOR, TOKEN, WALL_FIRST = 0, 1, 2, 3
 
 NOISE_BANK_FRAMES = 2
+
+# The coloured sleeve a team robot wears round its upper plates, for the others' cameras.
+MARKER_RADIUS = 0.06     # m, inside the Burger's 7 cm half width
+MARKER_BOTTOM = 0.09     # m above the floor
+MARKER_TOP = 0.19        # m, the Burger's top plate
 
 
 def encode_jpeg(image, quality=80):
@@ -65,6 +74,7 @@ class CameraRenderer(object):
         self._gain = self._make_gain(lighting, vignetting)
         self._noise = self._make_noise_bank(noise_std)
         self._world = self._caster = self._edges = None
+        self._marker_labels = {}   # BGR colour -> its label, appended to the palette when first drawn
 
     def _prepare_rays(self, rays, bins_per_pixel):
         rays = rays.reshape(-1, 3)
@@ -132,8 +142,11 @@ class CameraRenderer(object):
         size = NOISE_BANK_FRAMES * self.shape[0] * self.shape[1] * 3
         return (noise_std * self._rng.standard_normal(size)).astype(np.float32)
 
-    def render(self, world, pose):
-        """Image (height, width, 3) uint8 BGR of world seen from pose."""
+    def render(self, world, pose, markers=()):
+        """Image (height, width, 3) uint8 BGR of world seen from pose.
+
+        markers: (x, y, (b, g, r)) of the other robots' marker centres in the world.
+        """
         x, y, yaw = pose
         c, s = np.cos(yaw), np.sin(yaw)
         rotation = np.array([[c, -s], [s, c]])
@@ -141,7 +154,9 @@ class CameraRenderer(object):
 
         labels = self._base_labels.copy()
         self._draw_tokens(labels, world.tokens, pose)
-        self._draw_walls(labels, world, camera_world, yaw)
+        wall_range = self._draw_walls(labels, world, camera_world, yaw)
+        for marker in markers:
+            self._draw_marker(labels, marker, camera_world, yaw, wall_range)
         image = np.take(self._palette, labels, axis=0).reshape(self.shape
                                                                + (3,))
         return self._apply_lighting_and_noise(image)
@@ -191,6 +206,32 @@ class CameraRenderer(object):
         shade = np.rint(incidence * (WALL_SHADES - 1)).astype(np.uint8)
         wall_labels = WALL_FIRST + shade
         labels[is_wall] = wall_labels[self._pixel_bin[is_wall]]
+        return np.where(is_wall, wall_range, np.inf)
+
+    def _draw_marker(self, labels, marker, camera_world, yaw, wall_range):
+        """One marker cylinder: the pixels whose ray meets it before any wall or the floor."""
+        mx, my, colour = marker
+        centre = np.array([mx, my]) - camera_world
+        if np.hypot(*centre) > self.max_range + MARKER_RADIUS:
+            return
+        theta = yaw + self._bin_azimuths
+        along = np.cos(theta) * centre[0] + np.sin(theta) * centre[1]
+        across_sq = centre @ centre - along ** 2
+        with np.errstate(invalid="ignore"):
+            bin_range = np.where(across_sq <= MARKER_RADIUS ** 2,
+                                 along - np.sqrt(MARKER_RADIUS ** 2 - across_sq), np.inf)
+        bin_range[bin_range <= 0.0] = np.inf   # behind the camera, or the camera inside the marker
+        marker_range = bin_range[self._pixel_bin]
+        height = self._camera_z + marker_range * self._slope
+        seen = ((marker_range < wall_range) & (marker_range < self._floor_range)
+                & (height >= MARKER_BOTTOM) & (height <= MARKER_TOP))
+        labels[seen] = self._marker_label(tuple(int(v) for v in colour))
+
+    def _marker_label(self, colour):
+        if colour not in self._marker_labels:
+            self._marker_labels[colour] = len(self._palette)
+            self._palette = np.vstack([self._palette, np.array([colour], dtype=np.uint8)])
+        return self._marker_labels[colour]
 
     def _apply_lighting_and_noise(self, image):
         if self._gain is None and self._noise is None:

@@ -14,7 +14,8 @@ Command handling, as on the real robot:
   planner's defaults): a planner tuned for the real robot then sees the
   response it expects, full linear speed in about 0.1 s.
 
-Contact: the footprint (world.BURGER_BOXES, the body and wheels) never overlaps a wall. A
+Contact: the footprint (world.BURGER_BOXES, the body and wheels) never overlaps a wall, nor
+another robot's footprint when the robot has company (``others``). A
 motion that would overlap is cut at contact (found by bisection), the
 robot's speeds drop to zero and the step reports a bump.
 
@@ -33,6 +34,8 @@ distance with the metres rolled, in heading with time and turning.
 import math
 
 import numpy as np
+
+from labyrinth_sim.world import footprints_overlap
 
 MAX_LINEAR = 0.22        # m/s
 MAX_ANGULAR = 2.84       # rad/s
@@ -129,8 +132,10 @@ class Robot(object):
     spinning on a smooth floor or against a wall).
     """
 
-    def __init__(self, world, pose=None, drift=None):
+    def __init__(self, world, pose=None, drift=None, others=None):
+        """others: a callable giving the other robots' true poses now (none without it)."""
         self.world = world
+        self.others = others or (lambda: ())
         self.pose = tuple(world.start if pose is None else pose)
         if world.footprint_collides(*self.pose):
             raise ValueError("robot pose %r overlaps a wall" % (self.pose,))
@@ -183,18 +188,23 @@ class Robot(object):
         self.bumps += bumped
         return bumped
 
+    def collides(self, pose, others=None):
+        """Would the robot at pose overlap a wall or another robot (others: their poses, default now's)?"""
+        others = self.others() if others is None else others
+        return self.world.footprint_collides(*pose) or any(footprints_overlap(pose, other) for other in others)
+
     def _move(self, distance, rotation):
-        """Move along the arc as far as the walls allow; return the fraction done."""
+        """Move along the arc as far as the walls and the other robots allow; return the fraction done."""
         start = self.pose
+        others = self.others()
         candidate = integrate_pose(start, distance, rotation)
-        if not self.world.footprint_collides(*candidate):
+        if not self.collides(candidate, others):
             self.pose = candidate
             return 1.0
         free, blocked = 0.0, 1.0
         for _ in range(CONTACT_BISECTIONS):
             middle = 0.5 * (free + blocked)
-            if self.world.footprint_collides(*integrate_pose(start, middle * distance,
-                                                             middle * rotation)):
+            if self.collides(integrate_pose(start, middle * distance, middle * rotation), others):
                 blocked = middle
             else:
                 free = middle

@@ -3,7 +3,8 @@
 Shared by the simulator node and the recorded test bags (token_mission's
 make_detection_bag.py), so both carry the drivers' quirks: a Pixy frame
 without blocks has an empty header (zero stamp, no frame), as pixy_node's.
-Stamps are rospy.Time; poses are planar (x, y, yaw).
+Stamps are rospy.Time; poses are planar (x, y, yaw). prefix: a team robot's
+frame prefix ("tb3_0/"), empty for a robot alone.
 """
 import math
 
@@ -35,11 +36,11 @@ def quaternion_from_rpy(roll, pitch, yaw):
             cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
 
 
-def pixy_message(stamp, blocks):
+def pixy_message(stamp, blocks, prefix=""):
     """PixyData for labyrinth_sim.pixy blocks seen at stamp."""
     msg = PixyData()
     if blocks:
-        msg.header.stamp, msg.header.frame_id = stamp, PIXY_FRAME
+        msg.header.stamp, msg.header.frame_id = stamp, prefix + PIXY_FRAME
     for block in blocks:
         b = PixyBlock(type=PixyBlock.NORMAL_SIGNITURE, signature=block.signature, angle=block.angle)
         b.roi.x_offset, b.roi.y_offset = block.x, block.y
@@ -48,17 +49,17 @@ def pixy_message(stamp, blocks):
     return msg
 
 
-def camera_message(stamp, jpeg):
+def camera_message(stamp, jpeg, prefix=""):
     """The Raspberry Pi camera's sensor_msgs/CompressedImage of one JPEG frame."""
     msg = CompressedImage(format="jpeg", data=jpeg)
-    msg.header.stamp, msg.header.frame_id = stamp, CAMERA_FRAME
+    msg.header.stamp, msg.header.frame_id = stamp, prefix + CAMERA_FRAME
     return msg
 
 
-def scan_message(stamp, ranges):
+def scan_message(stamp, ranges, prefix=""):
     """The LDS-01's sensor_msgs/LaserScan of one turn's ranges (a numpy array, m)."""
     msg = LaserScan()
-    msg.header.stamp, msg.header.frame_id = stamp, SCAN_FRAME
+    msg.header.stamp, msg.header.frame_id = stamp, prefix + SCAN_FRAME
     msg.angle_min = lidar.ANGLE_MIN
     msg.angle_increment = lidar.ANGLE_INCREMENT
     msg.angle_max = lidar.ANGLE_MIN + lidar.ANGLE_INCREMENT * (lidar.BEAM_COUNT - 1)
@@ -87,18 +88,18 @@ def point_message(stamp, frame_id, xy):
     return msg
 
 
-def sensor_frames(stamp, base_frame, camera_model):
+def sensor_frames(stamp, base_frame, camera_model, prefix=""):
     """The Burger's sensor frames below base_frame: LDS-01, the camera (as fitted to the grid), the Pixy."""
-    raspicam = stamped_transform(stamp, base_frame, CAMERA_FRAME, (camera_model.position[0],
+    raspicam = stamped_transform(stamp, base_frame, prefix + CAMERA_FRAME, (camera_model.position[0],
                                                                    camera_model.position[1], 0.0),
                                  z=camera_model.position[2])
     r = raspicam.transform.rotation
     r.x, r.y, r.z, r.w = quaternion_from_rpy(*camera_model.rpy)
-    pixy = stamped_transform(stamp, base_frame, PIXY_FRAME, (PIXY_FORWARD, 0.0, 0.0), z=PIXY_HEIGHT)
+    pixy = stamped_transform(stamp, base_frame, prefix + PIXY_FRAME, (PIXY_FORWARD, 0.0, 0.0), z=PIXY_HEIGHT)
     r = pixy.transform.rotation
     r.x, r.y, r.z, r.w = quaternion_from_rpy(0.0, math.pi / 2, 0.0)  # looking straight down
-    return [stamped_transform(stamp, base_frame, "base_link", (0.0, 0.0, 0.0), z=0.010),
-            stamped_transform(stamp, "base_link", SCAN_FRAME, (lidar.MOUNT_X, lidar.MOUNT_Y, 0.0),
+    return [stamped_transform(stamp, base_frame, prefix + "base_link", (0.0, 0.0, 0.0), z=0.010),
+            stamped_transform(stamp, prefix + "base_link", prefix + SCAN_FRAME, (lidar.MOUNT_X, lidar.MOUNT_Y, 0.0),
                               z=lidar.MOUNT_Z - 0.010),
             raspicam, pixy]
 

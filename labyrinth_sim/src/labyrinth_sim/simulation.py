@@ -17,11 +17,10 @@ import numpy as np
 
 from labyrinth_sim.camera_model import CameraModel
 from labyrinth_sim.camera_render import CameraRenderer, encode_jpeg
-from labyrinth_sim.faults import FaultSchedule, parse_faults
+from labyrinth_sim.faults import FaultSchedule
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.robot import OdometryDrift, Robot
-from labyrinth_sim.world_loaders import resolve_world
 
 TICK = 0.01  # s; 100 Hz physics and /clock
 SENSOR_RATES = {   # Hz, as the real drivers publish
@@ -55,16 +54,20 @@ class Reading(object):
 
 class Simulation(object):
     def __init__(self, world, camera_grid_csv, seed=0, noise=True, sensors=ALL_SENSORS,
-                 lighting=0.0, odom_scale_std=0.005, odom_noise_std=0.002, faults=()):
+                 lighting=0.0, odom_scale_std=0.005, odom_noise_std=0.002, faults=(), start=None, others=None,
+                 markers=None):
         """noise=False makes every sensor and the odometry exact; the odom_* figures are
         robot.OdometryDrift's (wheel scale error, noise per square root of metre); faults:
-        labyrinth_sim.faults.Fault to inject (more with ``faults.add``)."""
+        labyrinth_sim.faults.Fault to inject (more with ``faults.add``); start: the robot's
+        pose (default the world's start); others: robot.Robot's, the other robots of a team;
+        markers: a callable giving the other robots' markers for the camera (CameraRenderer.render's)."""
         unknown = set(sensors) - set(ALL_SENSORS)
         if unknown:
             raise ValueError('unknown sensors %s (known: %s)' % (sorted(unknown), ', '.join(ALL_SENSORS)))
         self.world = world
         drift = OdometryDrift(odom_scale_std, odom_noise_std, seed) if noise else OdometryDrift.perfect()
-        self.robot = Robot(world, drift=drift)
+        self.robot = Robot(world, pose=start, drift=drift, others=others)
+        self.markers = markers or (lambda: ())
         self.lidar = Lidar(world, noise=noise, seed=seed)
         self.camera_model = CameraModel.from_grid_csv(camera_grid_csv)
         self.camera = None
@@ -86,8 +89,8 @@ class Simulation(object):
         self.robot.command(linear, angular)
 
     def teleport(self, pose):
-        """Lift the robot to pose (it stops) without odometry noticing; False if in a wall."""
-        if self.world.footprint_collides(*pose):
+        """Lift the robot to pose (it stops) without odometry noticing; False if in a wall or on a robot."""
+        if self.robot.collides(pose):
             return False
         self.robot.command(0.0, 0.0)
         self.robot.linear = self.robot.angular = 0.0
@@ -148,7 +151,7 @@ class Simulation(object):
         if kind == 'scan':
             return self._faulty_scan(self.lidar.scan(pose))
         if kind == 'camera':
-            return encode_jpeg(self.camera.render(self.world, pose), JPEG_QUALITY)
+            return encode_jpeg(self.camera.render(self.world, pose, self.markers()), JPEG_QUALITY)
         return self.pixy.read(pose, self.world.tokens, self.rng)
 
     def _faulty_scan(self, ranges):
@@ -159,15 +162,3 @@ class Simulation(object):
         if dropout:
             ranges[self.rng.random_sample(len(ranges)) < dropout.params['fraction']] = 0.0
         return ranges
-
-
-def simulation_from_params(param, worlds_dir, camera_grid):
-    """The Simulation the simulator node's parameters describe; param(name, default) reads one.
-
-    Raises WorldError or ValueError when the world or a fault cannot be used.
-    """
-    return Simulation(
-        resolve_world(param('world', 'lab'), worlds_dir), param('camera_grid', camera_grid),
-        seed=int(param('seed', 0)), noise=bool(param('noise', True)), sensors=param('sensors', list(ALL_SENSORS)),
-        lighting=float(param('lighting', 0.0)), odom_scale_std=float(param('odom_scale_std', 0.005)),
-        odom_noise_std=float(param('odom_noise_std', 0.002)), faults=parse_faults(param('faults', []), 0.0))

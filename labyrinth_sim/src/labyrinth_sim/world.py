@@ -221,6 +221,42 @@ def segments_cross_box(segments, box):
     return touching & (enter <= leave)
 
 
+def footprint_corners(box, pose):
+    """The corners (4, 2) of a footprint box (x_min, x_max, y_min, y_max) of a robot at pose, in the world."""
+    x_min, x_max, y_min, y_max = box
+    corners = np.array([(x_min, y_min), (x_max, y_min), (x_max, y_max), (x_min, y_max)])
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.column_stack([x + c * corners[:, 0] - s * corners[:, 1], y + s * corners[:, 0] + c * corners[:, 1]])
+
+
+def to_base(points, pose):
+    """World points (N, 2) in the base_footprint of a robot at pose."""
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    ex, ey = points[:, 0] - x, points[:, 1] - y
+    return np.column_stack([c * ex + s * ey, -s * ex + c * ey])
+
+
+def footprints_overlap(a, b):
+    """Do Burgers at base_footprint poses a and b (x, y, yaw) touch?
+
+    Only if an edge of one's boxes touches one of the other's boxes: neither
+    box fits inside the other Burger's boxes without touching an edge (the
+    6.6 x 17.8 cm wheel box fits in the 14 x 14 cm body at no angle).
+    """
+    centres = [(p[0] + BURGER_CENTRE_OFFSET * math.cos(p[2]), p[1] + BURGER_CENTRE_OFFSET * math.sin(p[2]))
+               for p in (a, b)]
+    if math.hypot(centres[0][0] - centres[1][0], centres[0][1] - centres[1][1]) > 2.0 * BURGER_RADIUS:
+        return False
+    for box_b in BURGER_BOXES:
+        corners = to_base(footprint_corners(box_b, b), a)   # a's boxes are axis-aligned there
+        edges = np.hstack([corners, np.roll(corners, -1, axis=0)])
+        if any(segments_cross_box(edges, box_a).any() for box_a in BURGER_BOXES):
+            return True
+    return False
+
+
 class World(object):
     """A 2D labyrinth: walls, tokens, start pose and fast spatial queries.
 

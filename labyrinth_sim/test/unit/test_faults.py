@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from labyrinth_sim.faults import FaultSchedule, parse_fault, parse_faults
-from labyrinth_sim.simulation import TICK, Simulation, simulation_from_params
+from labyrinth_sim.simulation import TICK, Simulation
+from labyrinth_sim.team import team_from_params
 from labyrinth_sim.world_loaders import load_world
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -145,8 +146,10 @@ def test_a_grid_world_gets_the_moved_wall_as_cells():
 
 def test_the_node_parameters_make_the_simulation():
     params = {'world': 'small', 'sensors': ['odom'], 'faults': [{'kind': 'pixy_silent', 'start': 2, 'duration': 3}]}
-    sim = simulation_from_params(lambda name, default: params.get(name, default), WORLDS, GRID_CSV)
+    team = team_from_params(lambda name, default: params.get(name, default), WORLDS, GRID_CSV)
+    assert team.names == ['']
+    sim = team.members[0]
     assert list(sim.next_due) == ['odom'] and sim.faults.silenced('pixy', 4.0)
     params['faults'] = [{'kind': 'pixy_silent'}]
     with pytest.raises(ValueError, match='fault 1: pixy_silent duration'):
-        simulation_from_params(lambda name, default: params.get(name, default), WORLDS, GRID_CSV)
+        team_from_params(lambda name, default: params.get(name, default), WORLDS, GRID_CSV)
