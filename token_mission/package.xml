@@ -26,6 +26,9 @@
   <exec_depend>token_detector</exec_depend>
   <exec_depend>token_inspector</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>map_server</test_depend>
+  <test_depend>move_base_msgs</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>rosparam</test_depend>

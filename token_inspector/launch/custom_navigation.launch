@@ -1,7 +1,8 @@
 <launch>
   <!-- Navigation for phase 2: the saved map, localization (amcl) and move_base, plus rviz.
        map_server, and amcl and move_base as turtlebot3_navigation starts them, with this
-       package's param/amcl.yaml and param/move_base.yaml over TurtleBot3's parameters. -->
+       package's param/amcl.yaml and param/move_base.yaml over TurtleBot3's parameters
+       (robot_navigation.launch; a team starts that once per robot beside one map_server). -->
   <arg name="map_file" default="$(env HOME)/killerrobot/saved-map.yaml" doc="Location of the map file (map_server YAML) from phase 1"/>
   <arg name="robot_description" default="true" doc="Publish the Burger's frames from its URDF (turtlebot3_remote.launch), as on the robot; the simulator publishes its own"/>
   <arg name="model" default="$(optenv TURTLEBOT3_MODEL burger)" doc="TurtleBot3 model for turtlebot3's launch files"/>
@@ -13,9 +14,7 @@
   </include>
 
   <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
-  <include file="$(find turtlebot3_navigation)/launch/amcl.launch"/>
-  <rosparam ns="amcl" command="load" file="$(find token_inspector)/param/amcl.yaml"/>
-  <include file="$(find token_inspector)/launch/move_base.launch">
+  <include file="$(find token_inspector)/launch/robot_navigation.launch">
     <arg name="model" value="$(arg model)"/>
     <arg name="move_forward_only" value="$(arg move_forward_only)"/>
   </include>
