@@ -56,6 +56,7 @@ from grid_navigation.planar import normalize_angle
 from token_detector.arbiter import Arbiter
 from token_detector.unstick import Unstick
 from token_detector.wall_following import left_wall_behaviours
+from token_inspector.runners import MotionGuard
 
 # Index of the x, y and yaw variances in a row-major 6 x 6 covariance.
 COVARIANCE_X, COVARIANCE_Y, COVARIANCE_YAW = 0, 7, 35
@@ -290,12 +291,15 @@ class WallLocalizer(object):
     gate: a LocalizationGate, started by the caller when it triggers global
     localization. wall_params: token_detector WallFollowingParams.
     unstick: keyword arguments of token_detector.unstick.Unstick.
+    Every command passes the wall-follower runner's MotionGuard: a kidnapped
+    robot may start anywhere, in contact with a wall too.
     """
 
     def __init__(self, gate, wall_params, unstick=None):
         self.gate = gate
         self.unstick = Unstick(**(unstick or {}))
         self.arbiter = Arbiter([self.unstick] + left_wall_behaviours(wall_params))
+        self.guard = MotionGuard(wall_params)
         self.command = None     # the last step's, for the percepts of the next
 
     @property
@@ -311,5 +315,5 @@ class WallLocalizer(object):
         if self.localized:
             return 0.0, 0.0
         percepts.command = self.command
-        self.command = self.arbiter.step(percepts)
+        self.command = self.guard.check(self.arbiter.step(percepts), percepts)
         return self.command

@@ -1,6 +1,7 @@
 """WallLocalizer's gate on hand-made amcl estimates."""
 import math
 
+import numpy as np
 import pytest
 
 from token_detector.percepts import Percepts, WallPoint
@@ -289,3 +290,17 @@ def test_the_wall_localizer_slows_for_a_wall_end_ahead_as_phase_1_does():
     assert linear == pytest.approx(0.0, abs=1e-9)
     percepts.free_ahead = math.inf
     assert localizer.step(percepts)[0] > 0.1
+
+
+def test_the_wall_localizer_turns_only_where_the_footprint_swings_clear():
+    # A wall ahead: the wall behaviours turn right on the spot. A post by the left rear corner of
+    # the body (3.2 cm behind the axle, it swings left as the robot turns right) is in that sweep.
+    def facing_a_wall(obstacles):
+        percepts = Percepts(sectors={"front": 0.12, "front_left": 0.2, "left": 0.2},
+                            left_wall=WallPoint(0.2, math.pi / 2), pose=(0.0, 0.0, 0.0), free_ahead=0.0)
+        percepts.obstacles = obstacles
+        return percepts
+    linear, angular = WallLocalizer(seed_gate(), WallFollowingParams()).step(facing_a_wall(np.zeros((0, 2))))
+    assert linear == 0.0 and angular < 0.0
+    linear, angular = WallLocalizer(seed_gate(), WallFollowingParams()).step(facing_a_wall(np.array([[-0.09, 0.09]])))
+    assert angular == 0.0 and linear > 0.0   # room first: the guard's straight way out
