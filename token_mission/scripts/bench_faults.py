@@ -22,12 +22,11 @@ import subprocess
 import sys
 
 import numpy as np
-import rospkg
 
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from token_mission import sim_runs
 from token_mission.report import ReportError, make_report
-from token_mission.sim_run import fault_argument, run_phase1
+from token_mission.sim_run import fault_argument, run_phase1, worlds_dir
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 LAB_MAP = os.path.join(ROOT, "maps", "lab", "7token_round", "saved-map.yaml")
@@ -44,6 +43,7 @@ PHASE1_FAULTS = [
     ("tf_delay", {"kind": "tf_delay", "start": 0, "duration": NO_END, "delay": 0.5}),
     ("wheel_stall", {"kind": "wheel_stall", "start": 30, "duration": 5}),
     ("odom_slip", {"kind": "odom_slip", "start": 30, "duration": 5, "fraction": 0.3}),
+    ("kidnap", {"kind": "kidnap", "start": 30}),         # pose: a random free one per seed
 ]
 # Phase 2 on the lab map localizes by about 45 s sim: 60 s is the tour.
 PHASE2_FAULTS = [
@@ -59,40 +59,57 @@ PHASE2_FAULTS = [
     ("wall_moved", {"kind": "wall_moved", "start": 0}),  # box: at a random free place per seed
 ]
 WALL_BOX = (0.15, 0.05)   # m, the moved wall piece: shorter than the robot is wide, so it narrows a way
-TOKEN_CLEARANCE = 0.3     # m from every token to a moved wall piece
+TOKEN_CLEARANCE = 0.3     # m from every token to a moved wall piece or a kidnapped robot
+PHASE1_TIMEOUT = 600.0    # sim s of a phase 1 run (small maps and searches in about 140)
+KIDNAP_NEAR = 1.0         # m, phase 1's kidnap lands this near a token: inside the labyrinth
 
 
 def phase1_row(world, fault, seed, out):
     folder = os.path.join(out, "phase1_%s_%d" % (fault["kind"] if fault else "none", seed))
-    worlds = os.path.join(rospkg.RosPack().get_path("labyrinth_sim"), "worlds")
-    result = run_phase1(world, len(resolve_world(world, worlds).tokens), folder, speed=4, timeout=600.0, seed=seed,
+    tokens = len(resolve_world(world, worlds_dir()).tokens)
+    result = run_phase1(world, tokens, folder, speed=4, timeout=PHASE1_TIMEOUT, seed=seed,
                         faults=[fault] if fault else [])
     try:
-        m = make_report(folder, worlds, world)["phase1"]
+        m = make_report(folder, worlds_dir(), world)["phase1"]
     except ReportError as error:
-        return {"outcome": "failed: %s" % error, "lost": None, "duplicated": None, "bumps": None,
-                "longest_press": None}
-    outcome = ("finished %.0f s, error max %.1f cm" % (m["sim_time"], 100 * m["error_max"]) if result.stopped_by_itself
-               else "failed: %d/%d found by %.0f s" % (m["tokens_found"], m["tokens_true"], m["sim_time"]))
+        # No map: the round trip did not end (or the detector died) before the phase was stopped.
+        outcome = ("failed: no map saved in %.0f s" % PHASE1_TIMEOUT if not result.stopped_by_itself
+                   else "failed: %s" % error)
+        return {"outcome": outcome, "lost": None, "duplicated": None, "bumps": None, "longest_press": None}
+    if not result.stopped_by_itself:
+        outcome = "failed: %d/%d found by %.0f s" % (m["tokens_found"], m["tokens_true"], m["sim_time"])
+    elif m["tokens_found"] < m["tokens_true"] or m["false_tokens"]:
+        outcome = "failed: stopped at %.0f s with %d/%d found, %d false" % (
+            m["sim_time"], m["tokens_found"], m["tokens_true"], m["false_tokens"])
+    else:
+        outcome = "finished %.0f s, error max %.1f cm" % (m["sim_time"], 100 * m["error_max"])
     return {"outcome": outcome, "lost": len(m["missed"]), "duplicated": m["duplicates"] + m["false_tokens"],
             "bumps": m["bumps"], "longest_press": m["longest_press"]}
 
 
-def phase2_fault(fault, seed, lab_map):
-    """fault with the pose or box drawn for seed on the lab map (a free place the tokens are reachable from)."""
+def placed_fault(fault, seed, world, inside):
+    """fault with the pose or box drawn for seed: a free place off the tokens where inside(x, y) holds."""
     if fault is None or fault["kind"] not in ("kidnap", "wall_moved"):
         return fault
-    world = load_world(lab_map)
-    tokens = os.path.join(os.path.dirname(lab_map), "token_positions.json")
-    reaches_all = sim_runs.reaches_all(sim_runs.map_distances(lab_map, tokens))
 
     def allowed(px, py):
         # Off the tokens: a wall on one would take it out of the tour.
-        return reaches_all(px, py) and min(np.hypot(t.x - px, t.y - py) for t in world.tokens) > TOKEN_CLEARANCE
+        return inside(px, py) and min(np.hypot(t.x - px, t.y - py) for t in world.tokens) > TOKEN_CLEARANCE
     x, y, yaw = sim_runs.random_start(world, allowed, np.random.default_rng(1000 + seed))
     if fault["kind"] == "kidnap":
         return dict(fault, pose=[x, y, yaw])
     return dict(fault, box=[x, y, WALL_BOX[0], WALL_BOX[1], yaw])
+
+
+def phase1_places(world):
+    """(world, inside) for placed_fault on a phase 1 world: near a token, so inside the labyrinth."""
+    return world, lambda x, y: min(np.hypot(t.x - x, t.y - y) for t in world.tokens) < KIDNAP_NEAR
+
+
+def phase2_places(lab_map):
+    """(world, inside) for placed_fault on the lab map: where every token can be reached from."""
+    tokens = os.path.join(os.path.dirname(lab_map), "token_positions.json")
+    return load_world(lab_map), sim_runs.reaches_all(sim_runs.map_distances(lab_map, tokens))
 
 
 def phase2_row(fault, seed, lab_map, out):
@@ -139,6 +156,7 @@ def main():
     # The nodes run in ROS_HOME: relative paths would not reach them.
     lab_map, args.out = os.path.abspath(args.phase2_map), os.path.abspath(args.out)
     table = []
+    places = {"1": phase1_places(resolve_world(args.phase1_world, worlds_dir())), "2": phase2_places(lab_map)}
     for phase, faults in (("1", PHASE1_FAULTS), ("2", PHASE2_FAULTS)):
         if phase not in args.phases:
             continue
@@ -147,10 +165,11 @@ def main():
                 continue
             rows = []
             for seed in args.seeds:
+                placed = placed_fault(fault, seed, *places[phase])
                 if phase == "1":
-                    row = phase1_row(args.phase1_world, fault, seed, args.out)
+                    row = phase1_row(args.phase1_world, placed, seed, args.out)
                 else:
-                    row = phase2_row(phase2_fault(fault, seed, lab_map), seed, lab_map, args.out)
+                    row = phase2_row(placed, seed, lab_map, args.out)
                 print("phase %s %s seed %d: %s" % (phase, name, seed, json.dumps(row)), flush=True)
                 rows.append(row)
             table.append((name, phase, rows))
