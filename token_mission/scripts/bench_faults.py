@@ -156,7 +156,9 @@ def main():
     # The nodes run in ROS_HOME: relative paths would not reach them.
     lab_map, args.out = os.path.abspath(args.phase2_map), os.path.abspath(args.out)
     table = []
-    places = {"1": phase1_places(resolve_world(args.phase1_world, worlds_dir())), "2": phase2_places(lab_map)}
+    # Only the phases that run: phase 2's needs geodesics over the whole lab map.
+    places = dict((phase, phase1_places(resolve_world(args.phase1_world, worlds_dir())) if phase == "1"
+                   else phase2_places(lab_map)) for phase in args.phases)
     for phase, faults in (("1", PHASE1_FAULTS), ("2", PHASE2_FAULTS)):
         if phase not in args.phases:
             continue

@@ -53,11 +53,10 @@ def run(world, grid, start, duration, driver, seed=0):
     "localizer") from start."""
     sim = Simulation(world, grid, sensors=("scan",), seed=seed)
     sim.teleport(start)
-    behaviours = left_wall_behaviours(phase2_wall_params())
     if driver == "localizer":
         step = WallLocalizer(NEVER_LOCALIZED, phase2_wall_params()).step
     else:
-        step = Arbiter(([Unstick()] if driver == "Unstick" else []) + behaviours).step
+        step = Arbiter(([Unstick()] if driver == "Unstick" else []) + left_wall_behaviours(phase2_wall_params())).step
     scan, command, next_control = None, None, 0.0
     contacts, farthest = [], 0.0
     while sim.time < duration:

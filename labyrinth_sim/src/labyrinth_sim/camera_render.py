@@ -154,9 +154,9 @@ class CameraRenderer(object):
 
         labels = self._base_labels.copy()
         self._draw_tokens(labels, world.tokens, pose)
-        wall_range = self._draw_walls(labels, world, camera_world, yaw)
+        walls = self._draw_walls(labels, world, camera_world, yaw)
         for marker in markers:
-            self._draw_marker(labels, marker, camera_world, yaw, wall_range)
+            self._draw_marker(labels, marker, camera_world, yaw, walls)
         image = np.take(self._palette, labels, axis=0).reshape(self.shape
                                                                + (3,))
         return self._apply_lighting_and_noise(image)
@@ -206,10 +206,14 @@ class CameraRenderer(object):
         shade = np.rint(incidence * (WALL_SHADES - 1)).astype(np.uint8)
         wall_labels = WALL_FIRST + shade
         labels[is_wall] = wall_labels[self._pixel_bin[is_wall]]
-        return np.where(is_wall, wall_range, np.inf)
+        return wall_range, is_wall
 
-    def _draw_marker(self, labels, marker, camera_world, yaw, wall_range):
-        """One marker cylinder: the pixels whose ray meets it before any wall or the floor."""
+    def _draw_marker(self, labels, marker, camera_world, yaw, walls):
+        """One marker cylinder: the pixels whose ray meets it before any wall or the floor.
+
+        walls: _draw_walls' (range along each pixel's azimuth, pixels showing a wall).
+        """
+        wall_range, is_wall = walls
         mx, my, colour = marker
         centre = np.array([mx, my]) - camera_world
         if np.hypot(*centre) > self.max_range + MARKER_RADIUS:
@@ -223,7 +227,7 @@ class CameraRenderer(object):
         bin_range[bin_range <= 0.0] = np.inf   # behind the camera, or the camera inside the marker
         marker_range = bin_range[self._pixel_bin]
         height = self._camera_z + marker_range * self._slope
-        seen = ((marker_range < wall_range) & (marker_range < self._floor_range)
+        seen = (~(is_wall & (wall_range <= marker_range)) & (marker_range < self._floor_range)
                 & (height >= MARKER_BOTTOM) & (height <= MARKER_TOP))
         labels[seen] = self._marker_label(tuple(int(v) for v in colour))
 

@@ -10,11 +10,9 @@ wears a marker of its own colour (camera_render.MARKER_*) that the others'
 cameras see; none is token red.
 """
 
-import math
-
 from labyrinth_sim.faults import parse_faults
 from labyrinth_sim.simulation import ALL_SENSORS, Simulation
-from labyrinth_sim.world import BURGER_CENTRE_OFFSET, footprints_overlap
+from labyrinth_sim.world import body_centre, footprints_overlap
 from labyrinth_sim.world_loaders import resolve_world
 
 
@@ -58,9 +56,7 @@ class Team(object):
             seen = []
             for i, (member, (r, g, b)) in enumerate(zip(self.members, self.colours)):
                 if i != index:
-                    x, y, yaw = member.robot.pose
-                    seen.append((x + BURGER_CENTRE_OFFSET * math.cos(yaw), y + BURGER_CENTRE_OFFSET * math.sin(yaw),
-                                 (b, g, r)))
+                    seen.append(body_centre(*member.robot.pose) + ((b, g, r),))
             return seen
         return markers
 

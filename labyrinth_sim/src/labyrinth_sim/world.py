@@ -221,6 +221,11 @@ def segments_cross_box(segments, box):
     return touching & (enter <= leave)
 
 
+def body_centre(x, y, yaw):
+    """(x, y) of the Burger's body centre for a base_footprint pose: BURGER_CENTRE_OFFSET behind the axle."""
+    return x + BURGER_CENTRE_OFFSET * math.cos(yaw), y + BURGER_CENTRE_OFFSET * math.sin(yaw)
+
+
 def footprint_corners(box, pose):
     """The corners (4, 2) of a footprint box (x_min, x_max, y_min, y_max) of a robot at pose, in the world."""
     x_min, x_max, y_min, y_max = box
@@ -245,9 +250,8 @@ def footprints_overlap(a, b):
     box fits inside the other Burger's boxes without touching an edge (the
     6.6 x 17.8 cm wheel box fits in the 14 x 14 cm body at no angle).
     """
-    centres = [(p[0] + BURGER_CENTRE_OFFSET * math.cos(p[2]), p[1] + BURGER_CENTRE_OFFSET * math.sin(p[2]))
-               for p in (a, b)]
-    if math.hypot(centres[0][0] - centres[1][0], centres[0][1] - centres[1][1]) > 2.0 * BURGER_RADIUS:
+    (ax, ay), (bx, by) = body_centre(*a), body_centre(*b)
+    if math.hypot(ax - bx, ay - by) > 2.0 * BURGER_RADIUS:
         return False
     for box_b in BURGER_BOXES:
         corners = to_base(footprint_corners(box_b, b), a)   # a's boxes are axis-aligned there
@@ -399,8 +403,7 @@ class World(object):
 
     def footprint_collides(self, x, y, yaw):
         """Does the Burger at base_footprint pose (x, y, yaw) overlap a wall?"""
-        cx = x + BURGER_CENTRE_OFFSET * math.cos(yaw)
-        cy = y + BURGER_CENTRE_OFFSET * math.sin(yaw)
+        cx, cy = body_centre(x, y, yaw)
         rows, cols = self._raster_cells(np.array([cx]), np.array([cy]))
         height, width = self._solid.shape
         if not (0 <= rows[0] < height and 0 <= cols[0] < width):
@@ -415,11 +418,7 @@ class World(object):
         if not len(nearby):
             return False
         # The segments in base_footprint, where the footprint's boxes are axis-aligned.
-        c, s = math.cos(yaw), math.sin(yaw)
-        local = np.empty_like(nearby)
-        for i in (0, 2):
-            ex, ey = nearby[:, i] - x, nearby[:, i + 1] - y
-            local[:, i], local[:, i + 1] = c * ex + s * ey, -s * ex + c * ey
+        local = to_base(nearby.reshape(-1, 2), (x, y, yaw)).reshape(-1, 4)
         return any(segments_cross_box(local, box).any() for box in BURGER_BOXES)
 
     def footprint_gap(self, poses):
