@@ -8,6 +8,7 @@ stop at contact, each reporting bumps on its own sim/NAME/bump.
 """
 import unittest
 
+import numpy as np
 import rospy
 import rostest
 import tf2_ros
@@ -15,6 +16,7 @@ from geometry_msgs.msg import PointStamped, PoseStamped, Twist, Vector3
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 
+from labyrinth_sim.lidar import accuracy_bound
 from labyrinth_sim.topic_recorder import Recorder
 from labyrinth_sim.world import footprints_overlap
 from current_pos.conversions import planar_from_pose
@@ -50,7 +52,8 @@ class Team(unittest.TestCase):
     def test_1_the_lidar_sees_the_wall_behind_the_other_robot(self):
         scan = self.scan['tb3_0'].wait_for(lambda m: True)
         x = planar_from_pose(self.truth['tb3_0'].wait_for(lambda m: True).pose)[0]
-        self.assertAlmostEqual(scan.ranges[0], INNER_HIGH - (x - MOUNT_BACK), delta=0.03)
+        expected = INNER_HIGH - (x - MOUNT_BACK)   # the other robot stands 1 m ahead, half way
+        self.assertAlmostEqual(scan.ranges[0], expected, delta=float(accuracy_bound(np.array([expected]))[0]) + 1e-3)
 
     def test_2_head_on_robots_stop_at_contact(self):
         rate = rospy.Rate(20.0)
