@@ -15,7 +15,9 @@ Optional, for views whose layers come and go with a running mission:
 ~check_topics: every enabled display's topic is published with the type the
   display shows;
 ~wait: wall s after the first screenshot during which the screenshot is taken
-  again every ~poll s until every check passes (0: one screenshot).
+  again every ~poll s until every check passes (0: one screenshot). A colour
+  counts once any screenshot of the window showed it: a tour's plan and goal
+  come and go, and a short plan hides under the robot.
 """
 import os
 import shutil
@@ -84,7 +86,7 @@ class RvizView(unittest.TestCase):
         return wanted
 
     def look(self, displays, wanted):
-        """The screen (RGB) and the list of failed checks."""
+        """The screen (RGB), the failed checks of this frame and the colours it shows."""
         with open(os.path.join(self.fbdir, 'Xvfb_screen0'), 'rb') as dump:
             image = read_xwd(dump.read())
         # The 3D view sits right of the displays panel and below the tool bar.
@@ -98,12 +100,11 @@ class RvizView(unittest.TestCase):
             failures.append('the 3D view is blank (%d colours)' % colours)
         if content <= self.min_content:
             failures.append('the 3D view shows only its background (%.2f %% content)' % (100 * content))
-        failures += ['%s %s: %d pixels, want more than %d' % (name, wanted[name], count, self.min_pixels)
-                     for name, count in sorted(counts.items()) if count <= self.min_pixels]
         if self.check_topics:
             published = dict(rospy.get_published_topics())
             failures += topic_problems(displays, published)
-        return image, failures
+        shown = set(name for name, count in counts.items() if count > self.min_pixels)
+        return image, failures, shown
 
     def test_view_is_not_empty(self):
         self.assertTrue(os.path.isfile(self.config), '%s does not exist' % self.config)
@@ -112,14 +113,21 @@ class RvizView(unittest.TestCase):
         wanted = self.wanted_colours(displays)
         time.sleep(SETTLE)
         deadline = time.time() + self.wait
+        seen, best, best_shown = set(), None, -1
         while True:
             self.assertIsNone(self.rviz.poll(), 'rviz exited with %s' % self.rviz.returncode)
-            image, failures = self.look(displays, wanted)
-            if not failures or time.time() >= deadline or rospy.is_shutdown():
+            image, failures, shown = self.look(displays, wanted)
+            if len(shown) > best_shown:
+                best, best_shown = image, len(shown)
+            seen |= shown
+            unseen = sorted(set(wanted) - seen)
+            if (not failures and not unseen) or time.time() >= deadline or rospy.is_shutdown():
                 break
             time.sleep(self.poll)
-        cv2.imwrite(self.screenshot, image[:, :, ::-1])
+        # The frame with the most layers on, for a person to look at.
+        cv2.imwrite(self.screenshot, best[:, :, ::-1])
         rospy.loginfo('screenshot %s', self.screenshot)
+        failures += ['%s %s: never more than %d pixels' % (name, wanted[name], self.min_pixels) for name in unseen]
         if failures:
             self.fail('%s (screenshot %s)' % ('; '.join(failures), self.screenshot))
 
