@@ -6,9 +6,12 @@
   <arg name="params" default="$(find token_inspector)/param/scheduler.yaml"
        doc="Parameter file (strategy)"/>
 
-  <!-- Started again if it dies: it keeps the found flags in its token file. -->
+  <!-- Started again if it dies: it keeps the found flags in its token file and its skip counts
+       in ~skips. A new launch starts with no token given up (roslaunch sets this once, not on a
+       respawn; a yaml param replaces the whole dict where rosparam would merge into it). -->
   <node pkg="token_inspector" type="scheduler_server" name="scheduler_server" output="screen" respawn="true">
     <rosparam file="$(arg params)" command="load"/>
+    <param name="skips" type="yaml" value="{}"/>
     <param name="token_file" value="$(arg token_file)"/>
     <param name="strategy" value="$(arg strategy)"/>
   </node>

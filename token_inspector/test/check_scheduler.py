@@ -3,7 +3,8 @@
 
 GimmeGoal hands out the tokens in the order of the shortest tour (checked
 against brute force over the pathfinder's own lengths), a killed and
-restarted scheduler resumes without revisiting a token, a token in a wall
+restarted scheduler resumes without revisiting a token or handing out one
+it gave up as unreachable, a token in a wall
 is skipped, unknown ids get an error while serving goes on, and bad token
 files end the node with one clear message and exit status 1.
 """
@@ -23,7 +24,7 @@ import rostest
 from current_pos.msg import PoseTF
 from nav_msgs.msg import Path
 from nav_msgs.srv import GetPlan, GetPlanResponse
-from token_inspector.srv import GimmeGoal, GimmePath, GimmePathLength
+from token_inspector.srv import GimmeGoal, GimmePath, GimmePathLength, SkipToken
 
 from map_files.map_io import load_map
 
@@ -130,15 +131,16 @@ class SchedulerAndPathfinder(unittest.TestCase):
         plan.poses = [request.start, request.goal]
         return GetPlanResponse(plan=plan)
 
-    def start_scheduler(self):
-        type(self).scheduler = start_node("scheduler_server", self.folder, "_token_file:=" + self.token_file)
+    def start_scheduler(self, token_file=None):
+        type(self).scheduler = start_node("scheduler_server", self.folder,
+                                          "_token_file:=" + (token_file or self.token_file))
         rospy.wait_for_service("give_goals_service", TIMEOUT)
         return rospy.ServiceProxy("give_goals_service", GimmeGoal)
 
-    def restart_scheduler(self):
+    def restart_scheduler(self, token_file=None):
         self.assertEqual(stop(self.scheduler), 0, "scheduler_server does not end cleanly on Ctrl-C")
         # The service name lingers in the master until the new node takes it over.
-        return self.start_scheduler()
+        return self.start_scheduler(token_file)
 
     def length(self, start, name):
         # Brute force looks every leg up thousands of times: ask the pathfinder once.
@@ -208,6 +210,27 @@ class SchedulerAndPathfinder(unittest.TestCase):
                 self.assertEqual(status, 1, output)
                 self.assertIn("%s: %s" % (path, problem), output)
                 self.assertNotIn("Traceback", output)
+
+    def test_4_restart_keeps_given_up_tokens(self):
+        token_file = os.path.join(self.folder, "skips.json")
+        with open(token_file, "w") as stream:
+            json.dump([{"name": name, "found": False, "map_position": {"x": x, "y": y, "angle": 0.0}}
+                       for name, (x, y) in self.positions.items()], stream)
+        self.fake_pose.move(START)
+        give_goal = self.restart_scheduler(token_file)
+        blocked = give_goal(-1).id
+        skip = rospy.ServiceProxy("skip_token_service", SkipToken)
+        self.assertEqual([skip(blocked).given_up for _ in range(2)], [False, True])   # ~max_skips 2
+        give_goal = self.restart_scheduler(token_file)
+        handed_out, found = [], -1
+        while True:
+            goal = give_goal(found)
+            if goal.id == -1:
+                break
+            handed_out.append(goal.id)
+            self.fake_pose.move(self.positions[goal.id])
+            found = goal.id
+        self.assertEqual(sorted(handed_out), sorted(set(self.names) - {blocked}))
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ package; what it says to other nodes goes through here, so that the node
 reads as the mission's steps.
 """
 import functools
+import re
 
 import actionlib
 import rospy
@@ -178,6 +179,17 @@ class Schedule(object):
                       "the scheduler gave it up" if given_up else "trying the others first")
         if given_up:
             self.given_up.append(name)
+
+
+def path_length_client(proxy, x, y, name):
+    """The pathfinder's answer as schedule.Scheduler expects it: a length or ValueError."""
+    try:
+        return proxy(id_token=name, x=x, y=y).path_length
+    except rospy.ServiceException as error:
+        # rospy wraps the server's message as "... responded with an error:
+        # b'service cannot process request: MESSAGE'": keep MESSAGE.
+        match = re.search(r"cannot process request: (.*?)'?$", str(error))
+        raise ValueError(match.group(1) if match else str(error))
 
 
 def clear_costmaps():

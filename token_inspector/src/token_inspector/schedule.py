@@ -65,9 +65,11 @@ class Scheduler(object):
     save(tokens): called with the updated token list after every change of
         the found flags (None: keep them in memory only).
     max_skips: reports of a token as unreachable before it is given up.
+    skips: {token name: reports} of an earlier scheduler of this tour, so
+        that a restarted one does not hand out a given-up token again.
     """
 
-    def __init__(self, tokens, path_length, strategy="shortest_tour", save=None, max_skips=2):
+    def __init__(self, tokens, path_length, strategy="shortest_tour", save=None, max_skips=2, skips=None):
         if strategy not in STRATEGIES:
             raise ValueError("unknown strategy %r (use one of %s)" % (strategy, ", ".join(STRATEGIES)))
         if max_skips < 1:
@@ -77,7 +79,7 @@ class Scheduler(object):
         self.strategy = strategy
         self.save = save
         self.max_skips = int(max_skips)
-        self.skips = {}     # token name -> times reported unreachable
+        self.skips = dict(skips or {})     # token name -> times reported unreachable
         # Ask for each token's length to itself: the path-length source
         # rejects the tokens it can never lead to (in a wall, off the map).
         self.skipped = {}

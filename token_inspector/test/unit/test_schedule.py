@@ -68,6 +68,17 @@ def test_a_skipped_token_comes_again_after_the_others_and_is_given_up_at_max_ski
         Scheduler(tokens, straight_lines(tokens), max_skips=0)
 
 
+def test_skips_of_an_earlier_scheduler_carry_over():
+    tokens = line_tokens()
+    first = Scheduler(tokens, straight_lines(tokens), max_skips=2)
+    first.skip(8)
+    first.skip(5)
+    first.skip(5)
+    restarted = Scheduler(tokens, straight_lines(tokens), max_skips=2, skips=first.skips)
+    assert restarted.given_up(5) and not restarted.given_up(8)
+    assert handout_order(restarted, (0.0, 0.0)) == [6, 7, 8]    # 8 after the unskipped ones, 5 never
+
+
 def test_found_state_survives_a_restart(tmp_path):
     path = str(tmp_path / "tokens.json")
     write_tokens(path, line_tokens())
