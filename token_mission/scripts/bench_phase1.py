@@ -9,7 +9,8 @@ false tokens, position error median/max (cm), bumps, sim time of mapping and
 of searching, distance driven, and whether the run stopped by itself (before
 --timeout sim seconds).
 
-    bench_phase1.py [--worlds small loop lab] [--random 10] [--speed 8] [--timeout 3000] [--out DIR]
+    bench_phase1.py [--worlds small loop lab] [--random 10] [--speed 8] [--timeout 3000]
+                    [--search-driver in_process|move_base] [--out DIR]
 """
 import argparse
 import os
@@ -52,6 +53,8 @@ def main():
     parser.add_argument('--speed', type=float, default=8.0, help='simulation speed (times real time)')
     parser.add_argument('--timeout', type=float, default=3000.0, help='sim seconds after which a run is stopped')
     parser.add_argument('--seed', type=int, default=0, help="seed of the simulator's noise")
+    parser.add_argument('--search-driver', choices=('in_process', 'move_base'),
+                        help="what drives the search to the camera's sightings (default: sim_phase1.launch's)")
     parser.add_argument('--out', default=os.path.join(os.getcwd(), 'bench_phase1'), help='output folder')
     args = parser.parse_args()
     worlds_dir = os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds')
@@ -65,7 +68,8 @@ def main():
         except WorldError as error:
             sys.exit('bench_phase1: %s' % error)
         output_dir = os.path.join(args.out, world.replace(':', '-').replace(os.sep, '_'))
-        result = run_phase1(world, num_tokens, output_dir, args.speed, args.timeout, args.seed)
+        result = run_phase1(world, num_tokens, output_dir, args.speed, args.timeout, args.seed,
+                            search_driver=args.search_driver)
         try:
             metrics = make_report(output_dir, worlds_dir, world)['phase1']
         except ReportError as error:
@@ -73,7 +77,8 @@ def main():
             continue
         rows.append(row(world, metrics, result))
         print(line(rows[-1]), flush=True)
-    print('\nphase 1, speed %g, timeout %g sim s, outputs and reports in %s' % (args.speed, args.timeout, args.out))
+    print('\nphase 1, speed %g, timeout %g sim s, search driver %s, outputs and reports in %s'
+          % (args.speed, args.timeout, args.search_driver or 'default', args.out))
     print(line(COLUMNS))
     for cells in rows:
         print(line(cells))

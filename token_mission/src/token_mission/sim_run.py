@@ -145,11 +145,12 @@ def fault_argument(faults):
 
 
 def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
-               debug=False, faults=()):
+               debug=False, faults=(), search_driver=None):
     """Phase 1 on world into output_dir (map, tokens, recording.json, phase1.log); a RunResult.
 
     debug: token_detector logs its active behaviour as it changes. faults: mappings for the
-    simulator's ~faults (labyrinth_sim.faults).
+    simulator's ~faults (labyrinth_sim.faults). search_driver: sim_phase1.launch's argument
+    (None: its default).
 
     The recording starts afresh: a stale run must not be mistaken for this one.
     """
@@ -158,11 +159,12 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
     recording = os.path.join(output_dir, RECORDING)
     if os.path.exists(recording):
         os.remove(recording)
-    return run_phase('phase1', 'sim_phase1.launch',
-                     {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
-                      'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower(),
-                      'faults': fault_argument(faults)},
-                     output_dir, speed, timeout, progress)
+    arguments = {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
+                 'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower(),
+                 'faults': fault_argument(faults)}
+    if search_driver is not None:
+        arguments['search_driver'] = search_driver
+    return run_phase('phase1', 'sim_phase1.launch', arguments, output_dir, speed, timeout, progress)
 
 
 def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None, faults=()):
