@@ -22,7 +22,9 @@ NODES = [  # (node script, the parameter file its launch file loads)
     ("token_detector/scripts/token_detector", "token_detector/param/token_detector.yaml"),
     ("token_inspector/scripts/inspector", "token_inspector/param/inspector.yaml"),
     ("token_inspector/scripts/pathfinder", "token_inspector/param/pathfinder.yaml"),
-    ("token_inspector/scripts/scheduler_server", "token_inspector/param/scheduler.yaml"),
+    # The team's claims are read by the ros_io helper the scheduler calls.
+    (("token_inspector/scripts/scheduler_server", "token_inspector/src/token_inspector/ros_io.py"),
+     "token_inspector/param/scheduler.yaml"),
 ]
 NOT_A_LITERAL = object()
 
@@ -48,7 +50,9 @@ def private_params(script):
 
 @pytest.mark.parametrize("script, params", NODES)
 def test_the_parameter_file_holds_only_what_the_node_reads_with_its_defaults(script, params):
-    read = private_params(script)
+    read = {}
+    for source in ((script,) if isinstance(script, str) else script):
+        read.update(private_params(source))
     with open(os.path.join(ROOT, params)) as stream:
         values = yaml.safe_load(stream) or {}
     unread = sorted(name for name, value in values.items() if name not in read and not isinstance(value, dict))

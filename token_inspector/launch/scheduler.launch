@@ -5,6 +5,8 @@
        doc="Visiting order: shortest_tour (shortest total path, replanned at every request) or the seed's nearest"/>
   <arg name="params" default="$(find token_inspector)/param/scheduler.yaml"
        doc="Parameter file (strategy)"/>
+  <arg name="team_claims" default=""
+       doc="For a robot of a team (launched in its namespace): the TokenClaim topic the robots' schedulers share the tokens on, e.g. /team/claims; empty for a robot alone"/>
 
   <!-- Started again if it dies: it keeps the found flags in its token file and its skip counts
        in ~skips. A new launch starts with no token given up (roslaunch sets this once, not on a
@@ -14,5 +16,6 @@
     <param name="skips" type="yaml" value="{}"/>
     <param name="token_file" value="$(arg token_file)"/>
     <param name="strategy" value="$(arg strategy)"/>
+    <param name="team_claims" value="$(arg team_claims)"/>
   </node>
 </launch>

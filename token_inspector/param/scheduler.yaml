@@ -6,3 +6,10 @@ strategy: shortest_tour
 # Reports of a token as unreachable (skip_token_service) before it is given up; a skipped token
 # comes again only when no token skipped fewer times is left.
 max_skips: 2
+# A robot of a team (~team_claims set, token_inspector.team_claims): s without a word from a
+# robot before its claim lapses and its token goes to another (longer than a restart of the
+# scheduler takes, so a respawned one keeps its token); s between repeats of a robot's claim and
+# visits; s to listen after a claim before answering, for a claim made at the same time to arrive.
+claim_lapse: 10.0
+claim_period: 1.0
+claim_settle: 1.0

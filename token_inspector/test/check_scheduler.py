@@ -15,7 +15,6 @@ import shutil
 import signal
 import subprocess
 import tempfile
-import threading
 import unittest
 
 import numpy as np
@@ -35,9 +34,9 @@ WALL_TOKEN = 99
 TIMEOUT = 30.0
 
 
-def start_node(name, log_folder, *params):
-    """A token_inspector node in the background, its output appended to a log file there."""
-    with open(os.path.join(log_folder, name + ".log"), "a") as log:
+def start_node(name, log_folder, *params, log_name=None):
+    """A token_inspector node in the background, its output appended to a log file there (LOG_NAME.log)."""
+    with open(os.path.join(log_folder, (log_name or name) + ".log"), "a") as log:
         return subprocess.Popen(["rosrun", "token_inspector", name] + list(params),
                                 stdout=log, stderr=subprocess.STDOUT)
 
@@ -60,6 +59,13 @@ def stop(process):
         return process.wait()
 
 
+def lab_tokens():
+    """The lab map's token file entries and {name: (x, y)}."""
+    with open(os.path.join(LAB, "token_positions.json")) as stream:
+        tokens = json.load(stream)
+    return tokens, {t["name"]: (t["map_position"]["x"], t["map_position"]["y"]) for t in tokens}
+
+
 def occupied_point_near(grid, x, y):
     """Centre of the occupied cell nearest to (x, y)."""
     rows, cols = np.nonzero(grid.data == 100)
@@ -70,12 +76,11 @@ def occupied_point_near(grid, x, y):
 
 
 class FakePose(object):
-    """Publishes pose_tf at 20 Hz, at whatever pose the test puts the robot."""
+    """Publishes topic (PoseTF) at 20 Hz, at whatever pose the test puts the robot."""
 
-    def __init__(self):
-        self.pose = START
-        self.seen = threading.Event()
-        self.pub = rospy.Publisher("pose_tf", PoseTF, queue_size=1)
+    def __init__(self, topic="pose_tf", start=START):
+        self.pose = start
+        self.pub = rospy.Publisher(topic, PoseTF, queue_size=1)
         rospy.Timer(rospy.Duration(0.05), self.publish)
 
     def publish(self, _):
@@ -95,10 +100,8 @@ class SchedulerAndPathfinder(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("check_scheduler")
         cls.folder = tempfile.mkdtemp(prefix="token_inspector_test_")
-        with open(os.path.join(LAB, "token_positions.json")) as stream:
-            tokens = json.load(stream)
+        tokens, cls.positions = lab_tokens()
         cls.names = [token["name"] for token in tokens]
-        cls.positions = {t["name"]: (t["map_position"]["x"], t["map_position"]["y"]) for t in tokens}
         wall = occupied_point_near(load_map(os.path.join(LAB, "saved-map.yaml")), *cls.positions[16])
         tokens.append({"name": WALL_TOKEN, "found": False,
                        "map_position": {"x": wall[0], "y": wall[1], "angle": 0.0}})

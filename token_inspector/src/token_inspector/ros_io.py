@@ -19,10 +19,12 @@ from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from std_srvs.srv import Empty
+from token_inspector.msg import TokenClaim
 from token_inspector.srv import GimmeGoal, SkipToken
 from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
+from map_files.token_file import write_tokens
 from token_detector.move_base_goals import move_base_goal
 from token_detector.input_watch import RobotInputs
 from token_detector.percepts import percepts_from_scan
@@ -32,6 +34,7 @@ from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
 from token_inspector.localizer import estimate_from_covariance
 from token_inspector.scan_agreement import ScanAgreement
+from token_inspector.team_claims import TeamClaims, TeamSchedule
 
 NOTHING_FOUND = -1     # GimmeGoal id for "no token" (request) and "all found" (answer)
 SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
@@ -190,6 +193,41 @@ def path_length_client(proxy, x, y, name):
         # b'service cannot process request: MESSAGE'": keep MESSAGE.
         match = re.search(r"cannot process request: (.*?)'?$", str(error))
         raise ValueError(match.group(1) if match else str(error))
+
+
+def save_found(path, tokens):
+    """The scheduler's found flags into its token file; an error is logged, the tour goes on."""
+    try:
+        write_tokens(path, tokens)
+    except (IOError, OSError) as error:
+        rospy.logerr("scheduler_server: cannot save the found tokens to %s (%s): "
+                     "a restarted scheduler would visit them again", path, error)
+
+
+def team_schedule(scheduler, node):
+    """scheduler in a team (team_claims.TeamSchedule) when the private ~team_claims names a
+    TokenClaim topic, else None: claims published there and heard from there, the held claim
+    and the visits repeated every ~claim_period s. ~robot (the namespace) names this robot."""
+    topic = rospy.get_param("~team_claims", "")
+    if not topic:
+        return None
+    robot = rospy.get_param("~robot", rospy.get_namespace().strip("/") or rospy.get_name())
+    period = rospy.get_param("~claim_period", 1.0)
+    rospy.loginfo("%s: robot %s of a team, sharing the tokens by claims on %s", node, robot,
+                  rospy.resolve_name(topic))
+    publisher = rospy.Publisher(topic, TokenClaim, queue_size=50)
+
+    def say(token, state, since):
+        claim = TokenClaim(robot=robot, token=token, state=state)
+        claim.header.stamp = rospy.Time.from_sec(since)
+        publisher.publish(claim)
+    team = TeamSchedule(scheduler, TeamClaims(robot, rospy.get_param("~claim_lapse", 10.0)), say, rospy.get_time,
+                        rospy.sleep, settle=rospy.get_param("~claim_settle", 1.0), wait=period,
+                        running=lambda: not rospy.is_shutdown())
+    rospy.Subscriber(topic, TokenClaim, lambda claim: team.hear(claim.robot, claim.token, claim.state,
+                                                                claim.header.stamp.to_sec()), queue_size=50)
+    rospy.Timer(rospy.Duration(period), lambda _: team.repeat())
+    return team
 
 
 def clear_costmaps():

@@ -130,13 +130,14 @@ class Scheduler(object):
         if self.save is not None:
             self.save(self.tokens)
 
-    def plan(self, robot_xy):
+    def plan(self, robot_xy, leave=()):
         """Remaining tokens in visiting order from robot_xy, under the strategy.
 
-        Tokens the robot cannot reach from where it stands are left out;
-        ScheduleError when that leaves none of the remaining ones.
+        Tokens named in leave (other robots hold them) and tokens the robot
+        cannot reach from where it stands are left out; ScheduleError when
+        the latter leaves none.
         """
-        remaining = self.remaining()
+        remaining = [token for token in self.remaining() if token.name not in leave]
         if not remaining:
             return []
         fewest = min(self.skips.get(token.name, 0) for token in remaining)
