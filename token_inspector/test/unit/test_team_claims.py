@@ -27,6 +27,7 @@ class Team(object):
         self.time = 0.0
         self.said = []
         self.muted = set()
+        self.in_flight = []     # claims of robots outside the team that arrive at the next sleep
         self.schedules = dict((name, TeamSchedule(Scheduler(tokens(), straight(tokens())), TeamClaims(name, LAPSE),
                                                   self.sayer(name), self.clock, self.sleep)) for name in names)
 
@@ -34,6 +35,11 @@ class Team(object):
         return self.time
 
     def sleep(self, seconds):
+        for claim in self.in_flight:
+            for name, schedule in self.schedules.items():
+                if name != claim[0]:
+                    schedule.hear(*claim)
+        self.in_flight = []
         self.time += seconds
 
     def sayer(self, robot):
@@ -87,15 +93,10 @@ def test_robots_on_their_own_threads_visit_every_token_once():
 
 
 def test_a_tie_goes_to_the_earlier_claim_then_the_first_name():
-    team = Team(['tb3_0', 'tb3_1'])
-    b_schedule = team.schedules['tb3_1']
-
-    def sleep(seconds):
-        # tb3_0 claimed token 1 at t=0 as well; its claim arrives while tb3_1 listens.
-        b_schedule.claims.hear('tb3_0', 1, APPROACHING, 0.0, team.time)
-        team.time += seconds
-    b_schedule._sleep = sleep
-    assert b_schedule.next_goal(lambda: (0.0, 0.0), -1).name == 2
+    team = Team(['tb3_1'])
+    # tb3_0 claimed token 1 at t=0 as well; its claim arrives while tb3_1 listens.
+    team.in_flight.append(('tb3_0', 1, APPROACHING, 0.0))
+    assert team.schedules['tb3_1'].next_goal(lambda: (0.0, 0.0), -1).name == 2
     assert ('tb3_1', 1, RELEASED) in team.said
     claims = TeamClaims('tb3_0', LAPSE)
     claims.hear('tb3_1', 3, APPROACHING, 5.0, 5.0)
