@@ -54,10 +54,6 @@ class TeamClaims(object):
         return any(other == token and (other_since, robot) < (since, self.me)
                    for robot, other, other_since in self._live_claims(now))
 
-    def silent(self, now):
-        """The robots whose claims have lapsed, sorted."""
-        return sorted(robot for robot, heard in self._heard.items() if now - heard > self.lapse)
-
 
 class TeamSchedule(object):
     """A robot's schedule.Scheduler that leaves the tokens its team mates hold.

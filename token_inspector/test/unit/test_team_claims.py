@@ -111,7 +111,6 @@ def test_a_silent_robots_token_is_taken_over_after_the_lapse():
     team.muted.add('tb3_1')     # tb3_1 stops on its way to 2
     goal = team.schedules['tb3_0'].next_goal(lambda: (1.0, 0.0), 1)   # waits until tb3_1's claim lapses
     assert goal.name == 2 and team.time > LAPSE
-    assert team.schedules['tb3_0'].claims.silent(team.time) == ['tb3_1']
     assert team.schedules['tb3_0'].next_goal(lambda: (2.0, 0.0), 2) is None
 
 
