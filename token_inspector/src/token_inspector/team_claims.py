@@ -14,6 +14,8 @@ scheduler waits: that robot may stop, and then the token is this one's.
 
 import threading
 
+from token_inspector.schedule import NOTHING_FOUND, ScheduleError
+
 APPROACHING, VISITED, RELEASED = 0, 1, 2    # TokenClaim's states
 
 
@@ -83,9 +85,11 @@ class TeamSchedule(object):
     def hear(self, robot, token, state, since):
         """A claim from the team (this robot's own ones come back too and are ignored)."""
         with self._lock:
-            known = any(t.name == token for t in self.scheduler.tokens)
-            if self.claims.hear(robot, token, state, since, self.clock()) and known:
-                self.scheduler.mark_found(token)    # visited by another robot: found here too
+            if self.claims.hear(robot, token, state, since, self.clock()):
+                try:
+                    self.scheduler.mark_found(token)    # visited by another robot: found here too
+                except ScheduleError:
+                    pass    # not a token of this robot's file
 
     def next_goal(self, robot_xy, id_found):
         """Mark id_found visited and return the next token this robot may have, claimed; None
@@ -94,7 +98,7 @@ class TeamSchedule(object):
         robot_xy() is the robot's position when a plan is made.
         """
         with self._lock:
-            if id_found >= 0:
+            if id_found != NOTHING_FOUND:
                 self.scheduler.mark_found(id_found)
                 self.visits.append(id_found)
                 self.say(id_found, VISITED, self.clock())
