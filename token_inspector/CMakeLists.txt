@@ -11,7 +11,7 @@ generate_messages(DEPENDENCIES nav_msgs std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime nav_msgs std_msgs)
 
-catkin_install_python(PROGRAMS scripts/inspector scripts/pathfinder scripts/scheduler_server
+catkin_install_python(PROGRAMS scripts/inspector scripts/pathfinder scripts/scheduler_server scripts/teammate_scan
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch param rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -22,6 +22,7 @@ NODES = [  # (node script, the parameter file its launch file loads)
     ("token_detector/scripts/token_detector", "token_detector/param/token_detector.yaml"),
     ("token_inspector/scripts/inspector", "token_inspector/param/inspector.yaml"),
     ("token_inspector/scripts/pathfinder", "token_inspector/param/pathfinder.yaml"),
+    ("token_inspector/scripts/teammate_scan", "token_inspector/param/teammate_scan.yaml"),
     # The team's claims are read by the ros_io helper the scheduler calls.
     (("token_inspector/scripts/scheduler_server", "token_inspector/src/token_inspector/ros_io.py"),
      "token_inspector/param/scheduler.yaml"),

@@ -11,6 +11,7 @@
   <arg name="initial_pose_x" default="0.0" doc="amcl's first estimate, x in the map frame (m)"/>
   <arg name="initial_pose_y" default="0.0" doc="amcl's first estimate, y in the map frame (m)"/>
   <arg name="initial_pose_a" default="0.0" doc="amcl's first estimate, yaw in the map frame (rad)"/>
+  <arg name="local_costmap_scan" default="scan" doc="LaserScan topic the local costmap marks and clears obstacles from (a team robot: scan_with_teammates, its scan with the team mates in it)"/>
   <arg name="prefix" value="$(eval robot + '/' if robot else '')"/>
 
   <group ns="$(eval '/' + robot)">
@@ -33,5 +34,6 @@
     <param name="move_base/local_costmap/global_frame" value="$(arg prefix)odom"/>
     <param name="move_base/global_costmap/scan/sensor_frame" value="$(arg prefix)base_scan"/>
     <param name="move_base/local_costmap/scan/sensor_frame" value="$(arg prefix)base_scan"/>
+    <param name="move_base/local_costmap/scan/topic" value="$(arg local_costmap_scan)"/>
   </group>
 </launch>

@@ -1,0 +1,43 @@
+"""The team mates a robot's LiDAR cannot see, put into its scan for its costmaps.
+
+A Burger's body stays below the LDS-01's scan plane, so one robot's scan
+passes over another. Each robot shares its pose (pose_tf, in the map frame);
+``cut_at_bodies`` shortens every beam that would meet a team mate's body, a
+disc round its body centre, so move_base's costmaps mark the team mate as an
+obstacle where it stands and clear it by ray tracing once it has moved on,
+as they do with walls.
+"""
+import numpy as np
+
+from grid_navigation.planar import compose, inverse
+
+
+def body_centres(teammates, scan_pose, body_offset):
+    """(x, y) in the scan's frame of each team mate's body centre.
+
+    teammates: their base_footprint poses (x, y, yaw) in the map; scan_pose: the
+    LiDAR's pose in the map; body_offset: m from base_footprint to the body centre,
+    forward (the Burger's centre is behind its axle: negative).
+    """
+    to_scan = inverse(scan_pose)
+    return [compose(to_scan, compose(pose, (body_offset, 0.0, 0.0)))[:2] for pose in teammates]
+
+
+def cut_at_bodies(ranges, angle_min, angle_increment, range_min, centres, radius):
+    """ranges (a LaserScan's) with each beam ended where it enters a disc of radius round one of
+    centres (x, y in the scan's frame), if that is nearer than its own return; a beam without a
+    return (0, inf or nan, as the LDS-01 reports none) that meets a disc gets that range. A body
+    nearer than range_min ends the beam at range_min, where the costmaps still mark it.
+    """
+    ranges = np.asarray(ranges, dtype=float)
+    cut = np.where(np.isfinite(ranges) & (ranges > 0.0), ranges, np.inf)
+    angles = angle_min + angle_increment * np.arange(len(ranges))
+    directions = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    for cx, cy in centres:
+        along = directions @ np.array([cx, cy])
+        across_sq = cx * cx + cy * cy - along * along
+        meets = (along > 0.0) & (across_sq <= radius * radius)
+        entry = along - np.sqrt(np.maximum(0.0, radius * radius - across_sq))
+        cut = np.where(meets, np.minimum(cut, np.maximum(entry, range_min)), cut)
+    return np.where(np.isinf(cut), ranges, cut)
+
