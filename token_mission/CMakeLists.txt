@@ -10,7 +10,7 @@ catkin_package()
 catkin_install_python(PROGRAMS scripts/mission_recorder scripts/mission_report scripts/run_mission
   scripts/bench_phase1.py scripts/bench_mission.py scripts/bench_phase2.py scripts/bench_tour.py
   scripts/bench_gate.py scripts/bench_camera.py scripts/bench_simulation.py scripts/bench_stuck.py
-  scripts/bench_faults.py scripts/bench_scan_agreement.py scripts/make_detection_bag.py
+  scripts/bench_faults.py scripts/bench_scan_agreement.py scripts/bench_team.py scripts/make_detection_bag.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

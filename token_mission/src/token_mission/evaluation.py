@@ -23,6 +23,7 @@ import numpy as np
 from scipy import ndimage
 
 from grid_navigation.planar import compose, inverse
+from labyrinth_sim.world import BURGER_RADIUS, body_centre
 from map_files.map_io import OCCUPIED, UNKNOWN
 from token_detector.token_registry import DUPLICATE_DISTANCE
 
@@ -38,6 +39,9 @@ BUMP_GAP = 1.0
 PRESS_BREAK = 0.2   # s without a contact tick (the simulator sends one per 10 ms step) that ends a press
 # Phase names after which a run has stopped by itself.
 FINAL_PHASES = ("done", "finished")
+# m beyond touching between two robots' body centres at a contact: their poses are recorded at 5 Hz,
+# and at 0.22 m/s each moves 4.4 cm between two.
+CONTACT_SLACK = 0.05
 
 Point = namedtuple("Point", "name x y")
 Point.__doc__ = """A token: its tag number and position (m)."""
@@ -213,6 +217,46 @@ def run_metrics(run, start=None, found=None, world=None):
     if run.tour:
         metrics["tour"] = [visit["name"] for visit in run.tour]
     return metrics
+
+
+def pose_at(trajectory, t):
+    """The recorded [t, x, y, yaw] nearest time t (trajectory in time order, not empty)."""
+    times = [pose[0] for pose in trajectory]
+    index = int(np.clip(np.searchsorted(times, t), 1, len(times) - 1)) if len(times) > 1 else 0
+    return min(trajectory[max(0, index - 1):index + 1], key=lambda pose: abs(pose[0] - t))
+
+
+def robot_contact(run, t, others):
+    """Whether run's bump at time t touched another robot: a robot of others (Runs) then stood with
+    its body within reach of this one's (their poses are sampled, so with CONTACT_SLACK)."""
+    if not run.trajectory:
+        return False
+    here = body_centre(*pose_at(run.trajectory, t)[1:])
+    return any(math.hypot(*np.subtract(body_centre(*pose_at(other.trajectory, t)[1:]), here))
+               <= 2.0 * BURGER_RADIUS + CONTACT_SLACK for other in others if other.trajectory)
+
+
+def team_metrics(members):
+    """The figures of a team's phase 2 (members: robot name -> recording.Run) as a JSON-ready dict.
+
+    tokens_visited: tokens some robot visited; visited_twice: tokens visited more than once;
+    robot_contacts and wall_bumps: contact events (count_bumps) with another robot and with a
+    wall; makespan: sim time when the last robot was done (None while one is not); distance:
+    the robots' paths added up; visits: each robot's tour.
+    """
+    visits = dict((robot, [visit["name"] for visit in run.tour]) for robot, run in members.items())
+    every_visit = [name for tour in visits.values() for name in tour]
+    contacts = walls = 0
+    for robot, run in members.items():
+        others = [other for name, other in members.items() if name != robot]
+        with_robot = [(t, robot_contact(run, t, others)) for t, _, _ in run.bumps]
+        contacts += count_bumps([t for t, robot_hit in with_robot if robot_hit])
+        walls += count_bumps([t for t, robot_hit in with_robot if not robot_hit])
+    ends = [run.phase_events()[-1][0] if stopped_by_itself(run.phase_events()) else None for run in members.values()]
+    return {"robots": len(members), "visits": visits, "tokens_visited": len(set(every_visit)),
+            "visited_twice": len(every_visit) - len(set(every_visit)), "robot_contacts": contacts,
+            "wall_bumps": walls, "makespan": None if None in ends else max(ends),
+            "distance": sum(path_length([pose[1:] for pose in run.trajectory]) for run in members.values())}
 
 
 def lost_walls(world, grid_data, origin, resolution, map_in_world=None, step=0.01, min_length=0.1,

@@ -27,6 +27,27 @@ from map_files.atomic_file import write_atomically
 FORMAT = 1
 
 
+def team_run_name(run, robot):
+    """The name of robot's part of run: the run itself for the robot alone (robot ""), else RUN/ROBOT."""
+    return run + "/" + robot if robot else run
+
+
+def robot_topic(robot, topic):
+    """topic (the robot alone's name for it) of the team robot named robot, in its namespace."""
+    return "/" + robot + "/" + topic.lstrip("/") if robot else topic
+
+
+def team_progress(members, touring):
+    """Run.progress of a team (robot name -> Run, the robot alone named ""): each robot's phase
+    and count, and the tokens the team found or visited (each counted once)."""
+    phases, done, total = [], set(), 0
+    for robot in sorted(members):
+        phase, verb, count, total = members[robot].progress(touring)
+        phases.append("%s %s %d" % (robot, phase, count) if robot else phase)
+        done.update(token["name"] for token in (members[robot].tour if touring else members[robot].found_tokens))
+    return ", ".join(phases), verb, len(done), total
+
+
 class RecordingError(Exception):
     """A recording file is missing or malformed; the message names file and problem."""
 

@@ -2,7 +2,7 @@
 
 Inputs (all in the folder): phase 1's saved-map.yaml/.pgm and
 token_positions.json, and recording.json from mission_recorder (run
-``phase1``, and ``phase2`` once phase 2 ran).
+``phase1``, and ``phase2`` once phase 2 ran, or a team's ``phase2/ROBOT`` each).
 
 The map frame's origin in the world is phase 1's start pose: the named
 world's own start (exact) when the world is known, else the first true pose
@@ -22,7 +22,7 @@ from map_files.map_io import MapError, load_map
 from map_files.token_file import TokenFileError, read_tokens
 from token_mission import sim_runs
 from token_mission.evaluation import (Point, lost_walls, path_length, run_metrics, score_tokens, split_at_jumps,
-                                      stopped_by_itself)
+                                      stopped_by_itself, team_metrics)
 from token_mission.recording import RecordingError, read_recording
 from token_mission.report_drawing import Layers, draw_report
 
@@ -30,6 +30,13 @@ MAP_FILE = 'saved-map.yaml'
 TOKEN_FILE = 'token_positions.json'
 RECORDING_FILE = 'recording.json'
 PHASES = ('phase1', 'phase2')
+
+
+def phase_runs(runs):
+    """The recorded runs' names in report order: phase1, then phase2, or a team's parts phase2/ROBOT
+    (sim_run.run_team_phase2) by robot name."""
+    return sorted((name for name in runs if name.split('/')[0] in PHASES), key=lambda name: (
+        PHASES.index(name.split('/')[0]), name))
 
 
 class ReportError(Exception):
@@ -59,11 +66,9 @@ def centimetres(value):
 def summary_lines(report):
     """A few short lines per phase (the panel of the picture and summary.txt)."""
     lines = []
-    for phase in PHASES:
-        m = report.get(phase)
-        if m is None:
-            continue
-        lines.append('Phase %s' % phase[-1])
+    for phase in report['runs']:
+        m = report[phase]
+        lines.append('Phase %s%s' % (phase[5], ', ' + phase.split('/')[1] if '/' in phase else ''))
         if 'tokens_true' in m:
             lines.append('  tokens %d/%d found, %d registered' % (m['tokens_found'], m['tokens_true'],
                                                               m['tokens_registered']))
@@ -87,6 +92,13 @@ def summary_lines(report):
                                                        ', closest to a wall %s' % centimetres(closest)))
         lines.append('  stopped by itself: %s' % ('yes' if m['stopped_by_itself'] else
                                                   'NO (last phase %s)' % (m['last_phase'] or 'none')))
+    team = report.get('team')
+    if team is not None:
+        lines.append('Team of %d' % team['robots'])
+        lines.append('  tokens visited %d, twice %d' % (team['tokens_visited'], team['visited_twice']))
+        lines.append('  robot contacts %d, wall bumps %d' % (team['robot_contacts'], team['wall_bumps']))
+        lines.append('  makespan %s, driven %.1f m' % ('-' if team['makespan'] is None else '%.0f s' % team['makespan'],
+                                                     team['distance']))
     return lines
 
 
@@ -106,6 +118,19 @@ def scores_against_map(run, found, world, grid, start):
         dx, dy, _ = displacement.at((x, y, 0.0))
         true.append(Point(t['name'], x + dx, y + dy))
     return score_tokens(found, true).as_dict()
+
+
+def phase1_map_figures(run, found, world, grid, start, in_world):
+    """Phase 1's scores against the saved map, with the world-frame median and max of in_world (its
+    run_metrics) kept beside them, and the walls the map lost, each looked for where the map put it
+    (phase 2's planners would drive into them)."""
+    localized = sim_runs.map_as_localized(grid)
+    figures = scores_against_map(run, found, world, localized, start)
+    figures.update({'error_world_median': in_world['error_median'], 'error_world_max': in_world['error_max']})
+    field = sim_runs.DisplacementField(sim_runs.MapDisplacement(world, localized, start), world)
+    figures['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
+        world, localized.data, localized.origin[:2], localized.resolution, start, displacement=field)]
+    return figures
 
 
 def tour_figures(run, in_map, folder):
@@ -161,37 +186,28 @@ def make_report(folder, worlds_dir, world_name=None):
         return (x, y) if run.world_is_map and run is not runs['phase1'] else compose(world_to_map, (x, y, 0.0))[:2]
 
     report = {'folder': os.path.abspath(folder), 'world': world_name or runs['phase1'].world,
-              'start': list(start), 'start_source': start_source}
+              'start': list(start), 'start_source': start_source, 'runs': phase_runs(runs)}
     layers = Layers(found_tokens=[(t.name, t.x, t.y) for t in found])
-    for phase in PHASES:
-        run = runs.get(phase)
-        if run is None:
-            continue
+    for name in report['runs']:
+        run, phase = runs[name], name.split('/')[0]
         pieces = split_at_jumps([in_map(run, pose[1], pose[2]) for pose in run.trajectory])
-        report[phase] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[phase]))
+        report[name] = run_metrics(run, start, found if phase == 'phase1' else None, worlds.get(names[name]))
         if phase == 'phase1' and worlds.get(names[phase]) is not None:
-            # The world-frame median and max stay beside the scores against the map.
-            in_world = {'error_world_median': report[phase]['error_median'],
-                        'error_world_max': report[phase]['error_max']}
-            localized = sim_runs.map_as_localized(grid)
-            report[phase].update(scores_against_map(run, found, worlds[names[phase]], localized, start))
-            report[phase].update(in_world)
-            # Walls the saved map lost, each looked for where the map put it: phase 2's planners would
-            # drive into them.
-            field = sim_runs.DisplacementField(sim_runs.MapDisplacement(worlds[names[phase]], localized, start),
-                                               worlds[names[phase]])
-            report[phase]['lost_walls'] = [[length, x, y] for length, (x, y) in lost_walls(
-                worlds[names[phase]], localized.data, localized.origin[:2], localized.resolution, start,
-                displacement=field)]
-        if phase == 'phase2':
+            report[phase].update(phase1_map_figures(run, found, worlds[names[phase]], grid, start, report[phase]))
+        if name == 'phase2':    # the optimum of a team's part is not its own tour's
             report[phase].update(tour_figures(run, in_map, folder))
-        layers.trajectories.append(('phase %s true path' % phase[-1], pieces))
+        layers.trajectories.append(('phase %s%s true path' % (phase[-1], name[len(phase):].replace('/', ' ')),
+                                    pieces))
         layers.bumps.extend(in_map(run, x, y) for _, x, y in run.bumps)
         if phase == 'phase1':
             layers.true_tokens = [(t['name'],) + in_map(run, t['x'], t['y']) for t in run.true_tokens]
         if run.tour:
             # Phase 2 starts where the robot was kidnapped to: the last piece of its path.
-            layers.tour = (pieces[-1][:1] if pieces else []) + [(visit['x'], visit['y']) for visit in run.tour]
+            layers.tours.append((len(layers.trajectories) - 1, (pieces[-1][:1] if pieces else []) +
+                                 [(visit['x'], visit['y']) for visit in run.tour]))
+    team = dict((name.split('/')[1], runs[name]) for name in report['runs'] if '/' in name)
+    if team:
+        report['team'] = team_metrics(team)
     lines = summary_lines(report)
     title = 'Mission report: %s' % (report['world'] or os.path.basename(os.path.abspath(folder)))
     image = draw_report(grid, layers, title, lines)

@@ -24,31 +24,34 @@ WHITE, BLACK = (255, 255, 255), (0, 0, 0)
 UNKNOWN_GREY, WALL_GREY = (200, 200, 200), (60, 60, 60)
 TRUE_COLOUR = (40, 160, 40)       # green squares
 FOUND_COLOUR = (30, 30, 220)      # red discs
-PHASE_COLOURS = [(200, 110, 0), (0, 150, 255)]   # phase 1 blue, phase 2 orange
-TOUR_COLOUR = (160, 0, 160)       # purple
+# Paths in order: phase 1 blue, phase 2 (a team's first robot) orange, a team's others teal,
+# magenta, ochre; a tour is dashed in its path's colour, darker.
+PATH_COLOURS = [(200, 110, 0), (0, 150, 255), (150, 150, 0), (170, 0, 190), (0, 170, 200)]
+TOUR_SHADE = 0.55
 BUMP_COLOUR = (0, 0, 0)
 
 
 class Layers(object):
     """What to draw, all in the map frame (m).
 
-    trajectories: [(label, [[(x, y), ...], ...])], one per phase, in phase order; each a list
-        of pieces (a teleport starts a new one).
+    trajectories: [(label, [[(x, y), ...], ...])], one per phase (a team's phase 2: per robot),
+        in phase order; each a list of pieces (a teleport starts a new one).
     true_tokens, found_tokens: [(name, x, y)].
-    tour: [(x, y), ...] from phase 2's start through the tokens in visiting order.
+    tours: [(index, [(x, y), ...])], a phase 2 robot's tour from its start through the tokens in
+        visiting order, and the index of its trajectory.
     bumps: [(x, y)].
     """
 
-    def __init__(self, trajectories=(), true_tokens=(), found_tokens=(), tour=(), bumps=()):
+    def __init__(self, trajectories=(), true_tokens=(), found_tokens=(), tours=(), bumps=()):
         self.trajectories = list(trajectories)
         self.true_tokens = list(true_tokens)
         self.found_tokens = list(found_tokens)
-        self.tour = list(tour)
+        self.tours = list(tours)
         self.bumps = list(bumps)
 
     def points(self):
         xy = [p for _, pieces in self.trajectories for piece in pieces for p in piece]
-        xy += list(self.tour) + list(self.bumps)
+        xy += [p for _, tour in self.tours for p in tour] + list(self.bumps)
         return xy + [(x, y) for _, x, y in self.true_tokens + self.found_tokens]
 
 
@@ -98,6 +101,14 @@ class MapView(object):
         return cv2.resize(image, (self.cols * self.scale, self.rows * self.scale), interpolation=cv2.INTER_NEAREST)
 
 
+def path_colour(index):
+    return PATH_COLOURS[index % len(PATH_COLOURS)]
+
+
+def tour_colour(index):
+    return tuple(int(TOUR_SHADE * channel) for channel in path_colour(index))
+
+
 def text(image, position, words, colour, scale=0.5, thickness=1):
     """Text with a white halo, readable on walls and paths alike."""
     cv2.putText(image, words, position, FONT, scale, WHITE, thickness + 3, cv2.LINE_AA)
@@ -131,9 +142,10 @@ def draw_map_layers(view, layers):
     image = view.background()
     for index, (_, pieces) in enumerate(layers.trajectories):
         lines = [np.array([view.pixel(x, y) for x, y in piece], dtype=np.int32) for piece in pieces]
-        cv2.polylines(image, lines, False, PHASE_COLOURS[index % len(PHASE_COLOURS)], 2, cv2.LINE_AA)
-    for a, b in zip(layers.tour, layers.tour[1:]):
-        dashed_line(image, view.pixel(*a), view.pixel(*b), TOUR_COLOUR)
+        cv2.polylines(image, lines, False, path_colour(index), 2, cv2.LINE_AA)
+    for index, tour in layers.tours:
+        for a, b in zip(tour, tour[1:]):
+            dashed_line(image, view.pixel(*a), view.pixel(*b), tour_colour(index))
     for x, y in layers.bumps:
         u, v = view.pixel(x, y)
         cv2.drawMarker(image, (u, v), BUMP_COLOUR, cv2.MARKER_TILTED_CROSS, 12, 2)
@@ -164,11 +176,10 @@ def draw_panel(height, layers, title, figures):
     y = 30
     panel_text(panel, title, y, 0.65, 2)
     y += 30
-    entries = [('line', PHASE_COLOURS[i % len(PHASE_COLOURS)], label)
-               for i, (label, _) in enumerate(layers.trajectories)]
+    entries = [('line', path_colour(i), label) for i, (label, _) in enumerate(layers.trajectories)]
     entries += [('square', TRUE_COLOUR, 'true token (name)'), ('disc', FOUND_COLOUR, 'found token (name)')]
-    if layers.tour:
-        entries.append(('dash', TOUR_COLOUR, 'phase 2 tour'))
+    entries += [('dash', tour_colour(i), layers.trajectories[i][0].replace('true path', 'tour'))
+                for i, _ in layers.tours]
     if layers.bumps:
         entries.append(('cross', BUMP_COLOUR, 'bump'))
     for kind, colour, label in entries:
@@ -196,7 +207,7 @@ def draw_report(grid, layers, title, figures):
     """The report image (BGR): grid (map_files OccupancyMap), layers (Layers), title and figure lines."""
     view = MapView(grid, layers.points())
     image = draw_map_layers(view, layers)
-    needed = 80 + 24 * 6 + 21 * len(figures)
+    needed = 80 + 24 * (3 + len(layers.trajectories) + len(layers.tours)) + 21 * len(figures)
     if image.shape[0] < needed:  # a tiny map still gets a readable panel
         image = np.vstack([image, np.full((needed - image.shape[0], image.shape[1], 3), 245, np.uint8)])
     return np.hstack([image, draw_panel(image.shape[0], layers, title, figures)])

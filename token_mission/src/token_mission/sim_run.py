@@ -10,6 +10,7 @@ passes the timeout, so the recorder still writes its last state.
 ``run_mission`` chains phase 1, a kidnapped phase 2 on phase 1's map and
 tokens, and the mission report.
 """
+import math
 import os
 import re
 import shutil
@@ -27,6 +28,7 @@ from labyrinth_sim.world_loaders import resolve_world
 from map_files.map_io import MapError
 from map_files.token_file import TokenFileError
 from token_mission import sim_runs
+from token_mission.evaluation import stopped_by_itself
 from token_mission.recording import RecordingError, read_recording, write_recording
 from token_mission.report import MAP_FILE, TOKEN_FILE, make_report
 
@@ -34,6 +36,7 @@ RECORDING = 'recording.json'
 POLL = 2.0           # wall s between looks at the recording
 STARTUP = 120.0      # wall s the nodes may take before the sim clock runs
 STOP_GRACE = 30.0    # wall s for roslaunch to stop its nodes after SIGINT
+TEAM_SPACING = 0.5   # m at least between two robots' start poses
 
 
 def free_port():
@@ -44,10 +47,19 @@ def free_port():
 
 
 def recorded_sim_time(path, run):
+    """The sim time run (or its team's parts, RUN/ROBOT) of the recording reached; 0 before any."""
     try:
-        return read_recording(path)[run].end_time
-    except (RecordingError, KeyError):
+        runs = read_recording(path)
+    except RecordingError:
         return 0.0  # not written yet
+    return max([0.0] + [part.end_time for name, part in runs.items() if name.split('/')[0] == run])
+
+
+def recorded_end(path, done):
+    try:
+        return done(read_recording(path))
+    except RecordingError:
+        return False
 
 
 class RunResult(object):
@@ -77,12 +89,14 @@ def worlds_dir():
     return os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds')
 
 
-def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=None):
+def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=None, done=None):
     """One phase (run 'phase1' or 'phase2') of launch/LAUNCH_FILE with the recorder; a RunResult.
 
     arguments: roslaunch arguments (name: value) besides the recorder's and
     speed; timeout: sim seconds after which the phase is stopped;
-    progress: called with every output line (all of them go to RUN.log).
+    progress: called with every output line (all of them go to RUN.log);
+    done(runs): True when the recording's runs say the phase is over (a team's
+    launch goes on after each robot's inspector ends), None: when the launch ends.
     """
     recording = os.path.join(output_dir, RECORDING)
     port = free_port()
@@ -114,6 +128,8 @@ def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=
                 time.sleep(POLL)
                 if recorded_sim_time(recording, run) > timeout or time.time() > deadline:
                     break
+                if done is not None and recorded_end(recording, done):
+                    stop_launch(launch)
         except KeyboardInterrupt:
             # Ctrl-C reaches only this process (roslaunch has a session of its own): pass it on.
             stop_launch(launch)
@@ -139,9 +155,9 @@ class MissionError(Exception):
     """The mission cannot go on (an unknown world, phase 1 left no map or tokens)."""
 
 
-def fault_argument(faults):
-    """The launch argument of a list of fault mappings: YAML on one line."""
-    return yaml.safe_dump(list(faults), default_flow_style=True, width=float('inf')).strip()
+def fault_argument(items):
+    """The launch argument of a list of mappings (faults, robots): YAML on one line."""
+    return yaml.safe_dump(list(items), default_flow_style=True, width=float('inf')).strip()
 
 
 def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None,
@@ -167,30 +183,63 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
     return run_phase('phase1', 'sim_phase1.launch', arguments, output_dir, speed, timeout, progress)
 
 
-def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None, faults=()):
-    """Phase 2 on phase 1's map and tokens in output_dir, kidnapped to start (x, y, yaw in the world).
-
-    faults: as run_phase1's, their start times counted from the launch (before the teleport).
-    The scheduler marks found tokens in its token file, so it gets a copy
-    (phase2_tokens.json); the run is added to recording.json as phase2.
-    """
+def phase2_token_file(output_dir):
+    """A copy of phase 1's token file for phase 2 (its scheduler marks the found flags in it), with the
+    recording's earlier phase 2 (alone or a team's) taken out: the recorder adds this one to phase 1's."""
     tokens = os.path.join(output_dir, 'phase2_tokens.json')
     shutil.copyfile(os.path.join(output_dir, TOKEN_FILE), tokens)
-    # The recorder adds this run to phase 1's recording: an earlier phase 2 in it must go.
     recording = os.path.join(output_dir, RECORDING)
     try:
         runs = read_recording(recording)
     except RecordingError as error:
         raise MissionError(str(error))
-    if runs.pop('phase2', None) is not None:
-        write_recording(recording, runs)
+    kept = dict((name, run) for name, run in runs.items() if name.split('/')[0] != 'phase2')
+    if kept != runs:
+        write_recording(recording, kept)
+    return tokens
+
+
+def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz=False, progress=None, faults=()):
+    """Phase 2 on phase 1's map and tokens in output_dir, kidnapped to start (x, y, yaw in the world).
+
+    faults: as run_phase1's, their start times counted from the launch (before the teleport).
+    The scheduler gets a copy of the token file (phase2_token_file); the run is added to
+    recording.json as phase2.
+    """
     return run_phase('phase2', 'sim_phase2.launch',
-                     {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE), 'token_file': tokens,
+                     {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE),
+                      'token_file': phase2_token_file(output_dir),
                       'start_x': '%.3f' % start[0], 'start_y': '%.3f' % start[1], 'start_yaw': '%.3f' % start[2],
                       'seed': '%d' % seed, 'open_rviz': str(rviz).lower(),
                       'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
                       'faults': fault_argument(faults)},
                      output_dir, speed, timeout, progress)
+
+
+def team_names(count):
+    return ['tb3_%d' % index for index in range(count)]
+
+
+def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0, progress=None, faults=()):
+    """Phase 2 of a team (launch/sim_team_phase2.launch), robot i named tb3_i standing at starts[i]
+    (x, y, yaw in the world), on phase 1's map and tokens in output_dir; a RunResult.
+
+    The robots share one copy of the token file; each robot is recorded as run phase2/tb3_i. The
+    launch is stopped once every robot's inspector is done.
+    """
+    names = team_names(len(starts))
+    robots = [{'name': name, 'x': round(x, 3), 'y': round(y, 3), 'yaw': round(yaw, 3)}
+              for name, (x, y, yaw) in zip(names, starts)]
+
+    def all_done(runs):
+        parts = [runs.get('phase2/' + name) for name in names]
+        return all(part is not None and stopped_by_itself(part.phase_events()) for part in parts)
+    return run_phase('phase2', 'sim_team_phase2.launch',
+                     {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE),
+                      'token_file': phase2_token_file(output_dir), 'robots': fault_argument(robots),
+                      'seed': '%d' % seed, 'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
+                      'faults': fault_argument(faults)},
+                     output_dir, speed, timeout, progress, done=all_done)
 
 
 def phase1_distances(output_dir):
@@ -201,23 +250,29 @@ def phase1_distances(output_dir):
         raise MissionError('phase 1 left no usable map and tokens in %s: %s' % (output_dir, error))
 
 
-def kidnapped_start(world, distances, seed):
-    """A random start pose in the world, clear of walls, reaching every token on phase 1's map."""
+def kidnapped_starts(world, distances, seed, count=1):
+    """count random start poses in the world, clear of walls and of each other, each reaching every
+    token on phase 1's map."""
+    rng = np.random.default_rng(seed)
+    reaches_all = sim_runs.reaches_all(distances, world.start)     # phase 1's map frame is the world's start pose
+    starts = []
     try:
-        # Phase 1's map frame is the world's start pose.
-        return sim_runs.random_start(world, sim_runs.reaches_all(distances, world.start),
-                                     np.random.default_rng(seed))
+        for _ in range(count):
+            starts.append(sim_runs.random_start(world, lambda x, y: reaches_all(x, y) and all(
+                math.hypot(x - other[0], y - other[1]) >= TEAM_SPACING for other in starts), rng))
     except ValueError as error:
         raise MissionError('no kidnapped start for phase 2: %s' % error)
+    return starts
 
 
 def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(3600.0, 1800.0),
-                echo=print, progress=progress_lines, debug=False):
+                echo=print, progress=progress_lines, debug=False, robots=1):
     """Phase 1, a kidnapped phase 2 and the report in output_dir; the report dict.
 
     timeout: sim seconds for phase 1 and for phase 2; echo: where the
     mission's own lines go; progress: filter of the phases' output lines;
-    debug: phase 1 logs its active behaviour (in phase1.log).
+    debug: phase 1 logs its active behaviour (in phase1.log); robots: phase 2's
+    team size (1: the robot alone, sim_phase2.launch; 2 to 4: sim_team_phase2.launch).
     """
     world = resolve_world(world_name, worlds_dir())
     echo('[mission] world %s: %d tokens, output in %s' % (world_name, len(world.tokens), output_dir))
@@ -227,10 +282,14 @@ def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(
     echo('[mission] phase 1 %s after %.0f s wall; log %s' % (
         'done' if result.stopped_by_itself else 'stopped at the timeout', result.wall_time, result.log_path))
     distances = phase1_distances(output_dir)
-    start = kidnapped_start(world, distances, seed)
-    echo('[mission] phase 2: kidnapped to (%.2f, %.2f, %.2f), localize, then visit %d tokens'
-         % (start + (len(distances.positions),)))
-    result = run_phase2(world_name, output_dir, start, speed, timeout[1], seed, rviz, progress)
+    starts = kidnapped_starts(world, distances, seed, robots)
+    for name, start in zip(team_names(robots) if robots > 1 else ['the robot'], starts):
+        echo('[mission] phase 2: %s kidnapped to (%.2f, %.2f, %.2f)' % ((name,) + tuple(start)))
+    echo('[mission] phase 2: localize, then visit %d tokens' % len(distances.positions))
+    if robots > 1:
+        result = run_team_phase2(world_name, output_dir, starts, speed, timeout[1], seed, progress)
+    else:
+        result = run_phase2(world_name, output_dir, starts[0], speed, timeout[1], seed, rviz, progress)
     echo('[mission] phase 2 %s after %.0f s wall; log %s' % (
         'done' if result.stopped_by_itself else 'stopped at the timeout', result.wall_time, result.log_path))
     report = make_report(output_dir, worlds_dir(), world_name)

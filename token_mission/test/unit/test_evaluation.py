@@ -10,7 +10,8 @@ from labyrinth_sim.world_loaders import load_world
 from labyrinth_sim.world_map import world_occupancy_map
 from token_mission import sim_runs
 from token_mission.evaluation import (Point, closest_to_walls, count_bumps, longest_press, lost_walls, path_length,
-                                      phase_durations, run_metrics, score_tokens, split_at_jumps, stopped_by_itself, to_map_frame)
+                                      phase_durations, run_metrics, score_tokens, split_at_jumps, stopped_by_itself,
+                                      team_metrics, to_map_frame)
 from token_mission.recording import Run
 
 IDENTITY = (0.0, 0.0, 0.0)
@@ -135,6 +136,29 @@ def test_the_longest_press_is_the_longest_run_of_contact_ticks():
     assert longest_press(stamps) == pytest.approx(3.0)
     assert longest_press(stamps[:101]) == pytest.approx(1.0)
     assert longest_press([5.0]) == 0.0 and longest_press([]) == 0.0
+
+
+def test_a_teams_bumps_are_told_apart_into_robot_contacts_and_wall_bumps():
+    # tb3_0 drives along x into tb3_1, who stands at x = 1.0 until t = 8, then drives off; at t = 9
+    # 0.45 m from tb3_0 it bumps a wall.
+    still = [[0.2 * i, 1.0 + 0.05 * max(0, i - 40), 0.0, 0.0] for i in range(60)]
+    driving = [[0.2 * i, 0.2 + 0.02 * min(i, 30), 0.0, 0.0] for i in range(60)]    # stops at x = 0.8
+    phases = {"/inspector/phase": [[0.0, "touring"], [11.0, "done"]]}
+    members = {"tb3_0": Run(trajectory=driving, bumps=[[6.0, 0.8, 0.0], [6.01, 0.8, 0.0]], phases=phases,
+                            tour=[{"name": 4, "x": 0.0, "y": 0.0}]),
+               "tb3_1": Run(trajectory=still, bumps=[[9.0, 1.0, 0.0]], phases=phases,
+                            tour=[{"name": 4, "x": 0.0, "y": 0.0}, {"name": 5, "x": 1.0, "y": 0.0}])}
+    figures = team_metrics(members)
+    assert figures["robot_contacts"] == 1 and figures["wall_bumps"] == 1
+    assert figures["tokens_visited"] == 2 and figures["visited_twice"] == 1
+    assert figures["visits"] == {"tb3_0": [4], "tb3_1": [4, 5]}
+    assert figures["makespan"] == 11.0 and figures["distance"] == pytest.approx(0.6 + 0.95)
+
+
+def test_a_team_with_a_robot_not_done_has_no_makespan():
+    done = Run(phases={"/inspector/phase": [[0.0, "touring"], [11.0, "done"]]})
+    touring = Run(phases={"/inspector/phase": [[0.0, "touring"]]})
+    assert team_metrics({"tb3_0": done, "tb3_1": touring})["makespan"] is None
 
 
 def test_a_map_of_the_world_loses_no_wall_and_a_cut_one_is_found():

@@ -1,5 +1,5 @@
 """What mission_recorder keeps of a run, message by message (token_mission.recording.Run)."""
-from token_mission.recording import Run
+from token_mission.recording import Run, robot_topic, team_progress, team_run_name
 
 
 def test_poses_are_kept_once_a_period_and_the_first_is_the_start():
@@ -35,3 +35,19 @@ def test_progress_counts_found_tokens_in_phase_1_and_visited_ones_in_phase_2():
     run.tour = [{"name": 2, "x": 0.0, "y": 0.0}]
     assert run.progress(touring=False) == ("touring", "found", 1, 3)
     assert run.progress(touring=True) == ("touring", "visited", 1, 3)
+
+
+def test_a_teams_progress_names_each_robots_phase_and_counts_a_token_once():
+    tb3_0 = Run(phases={"/inspector/phase": [[0.0, "touring"]]}, true_tokens=[{"name": n} for n in range(3)],
+                tour=[{"name": 2, "x": 0.0, "y": 0.0}, {"name": 0, "x": 1.0, "y": 0.0}])
+    tb3_1 = Run(phases={"/inspector/phase": [[0.0, "localizing"]]}, true_tokens=[{"name": n} for n in range(3)],
+                tour=[{"name": 2, "x": 0.0, "y": 0.0}])
+    assert team_progress({"tb3_1": tb3_1, "tb3_0": tb3_0}, True) == (
+        "tb3_0 touring 2, tb3_1 localizing 1", "visited", 2, 3)
+    assert team_progress({"": tb3_0}, True) == tb3_0.progress(True)
+
+
+def test_a_team_robots_runs_and_topics_carry_its_name():
+    assert team_run_name("phase2", "tb3_1") == "phase2/tb3_1" and team_run_name("phase2", "") == "phase2"
+    assert robot_topic("tb3_1", "/inspector/phase") == "/tb3_1/inspector/phase"
+    assert robot_topic("", "/inspector/phase") == "/inspector/phase"

@@ -10,8 +10,8 @@ from map_files.map_io import OCCUPIED, UNKNOWN, OccupancyMap, save_map
 from map_files.token_file import Token, write_tokens
 from token_mission.recording import Run, read_recording, write_recording
 from token_mission.report import ReportError, make_report
-from token_mission.report_drawing import (FOUND_COLOUR, PHASE_COLOURS, TOUR_COLOUR, TRUE_COLOUR, WALL_GREY,
-                                          Layers, MapView, draw_report)
+from token_mission.report_drawing import (FOUND_COLOUR, PATH_COLOURS, TRUE_COLOUR, WALL_GREY, Layers, MapView,
+                                          draw_report, tour_colour)
 
 RESOLUTION = 0.05
 # The robot starts at (0.5, 0.5) of the world facing +y, so the map frame is that pose.
@@ -80,8 +80,8 @@ def test_report_picture_shows_map_tokens_and_paths_where_they_are(tmp_path):
     view = MapView(room_map(), [])
     assert image.shape[1] > view.cols * view.scale  # map area plus the side panel
     assert colour_near(image, view.pixel(0.82, 0.0), FOUND_COLOUR)
-    assert colour_near(image, view.pixel(0.4, 0.0), PHASE_COLOURS[0])       # on the way out
-    assert colour_near(image, view.pixel(1.0, 0.3), PHASE_COLOURS[0])       # after the turn
+    assert colour_near(image, view.pixel(0.4, 0.0), PATH_COLOURS[0])       # on the way out
+    assert colour_near(image, view.pixel(1.0, 0.3), PATH_COLOURS[0])       # after the turn
     assert colour_near(image, view.pixel(-0.475, 0.0), WALL_GREY)           # the room's back wall
     # The true token's square outline runs half a token side around its centre.
     u, v = view.pixel(1.0, 0.4)
@@ -109,11 +109,34 @@ def test_phase_2_adds_its_path_and_tour(tmp_path):
     assert report["phase2"]["tour_ratio"] == pytest.approx(0.18 / best, rel=0.05)
     image = cv2.imread(str(tmp_path / "report.png"))
     view = MapView(room_map(), [])
-    assert colour_near(image, view.pixel(0.7, 0.6), PHASE_COLOURS[1])
+    assert colour_near(image, view.pixel(0.7, 0.6), PATH_COLOURS[1])
     # The tour starts where the robot was kidnapped to, not at its first recorded pose.
-    assert colour_near(image, view.pixel(0.5, 0.6), TOUR_COLOUR, radius=2)
-    assert not colour_near(image, view.pixel(0.0, 0.0), PHASE_COLOURS[1])
+    assert colour_near(image, view.pixel(0.5, 0.6), tour_colour(1), radius=2)
+    assert not colour_near(image, view.pixel(0.0, 0.0), PATH_COLOURS[1])
     assert "tour 1 0" in (tmp_path / "summary.txt").read_text()
+
+
+def test_a_teams_phase_2_has_each_robots_path_and_tour_and_the_team_figures(tmp_path):
+    # tb3_0 drives along y = 0.6 and visits token 1, tb3_1 along y = -0.2 and visits token 0.
+    def part(y, token, done):
+        return Run(world_is_map=True, end_time=done, trajectory=[[2.0 * i, 0.3 + 0.03 * i, y, 0.0] for i in range(20)],
+                   phases={"/inspector/phase": [[0.0, "localizing"], [10.0, "touring"], [done, "done"]]},
+                   tour=[token])
+    write_inputs(tmp_path, {"phase1": phase1_run(), "phase2/tb3_0": part(0.6, {"name": 1, "x": 1.0, "y": 0.44}, 40.0),
+                            "phase2/tb3_1": part(-0.2, {"name": 0, "x": 0.82, "y": 0.0}, 38.0)})
+    report = make_report(str(tmp_path), WORLDS_DIR)
+    assert report["runs"] == ["phase1", "phase2/tb3_0", "phase2/tb3_1"]
+    assert report["phase2/tb3_0"]["tour"] == [1] and report["phase2/tb3_1"]["tour"] == [0]
+    assert report["team"]["tokens_visited"] == 2 and report["team"]["visited_twice"] == 0
+    assert report["team"]["makespan"] == 40.0
+    assert report["team"]["distance"] == pytest.approx(2 * 0.57)
+    image = cv2.imread(str(tmp_path / "report.png"))
+    view = MapView(room_map(), [])
+    assert colour_near(image, view.pixel(0.45, 0.6), PATH_COLOURS[1])
+    assert colour_near(image, view.pixel(0.45, -0.2), PATH_COLOURS[2])
+    assert not colour_near(image, view.pixel(0.45, -0.2), PATH_COLOURS[1])
+    summary = (tmp_path / "summary.txt").read_text()
+    assert "Phase 2, tb3_1" in summary and "Team of 2" in summary and "makespan 40 s" in summary
 
 
 def test_a_phase_2_that_did_not_finish_has_no_tour_figures(tmp_path):

@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""Rostest: a team's phase 2 in the simulator, judged by its truth (issue 19).
+
+The simulator's team (~robots, its robots list) stands at its starts. This test copies the
+token file (~tokens) and starts token_inspector's robot_phase2.launch for every robot on
+the copy, so the schedulers share the tokens by claims and each robot's local costmap has
+the others in it. Checks: every robot prints Finished; every token visited exactly once by
+the team, each with the true robot standing on it; each robot visits some; no contact with
+a wall or another robot; every token found in the shared token file.
+"""
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+import rospkg
+import rospy
+import rostest
+from geometry_msgs.msg import PointStamped, PoseStamped
+from rosgraph_msgs.msg import Log
+
+import roslaunch
+from current_pos.conversions import planar_from_pose
+from labyrinth_sim.world_loaders import load_world
+from map_files.token_file import read_tokens
+from token_mission import sim_runs
+
+TIME_LIMIT = 300.0          # sim s for the whole phase
+
+
+class TeamPhase2(unittest.TestCase):
+    def setUp(self):
+        self.robots = rospy.get_param("~robots")
+        self.names = [robot["name"] for robot in self.robots]
+        self.tokens = rospy.get_param("~tokens")
+        self.workdir = tempfile.mkdtemp(prefix="team_phase2_")
+        self.token_copy = os.path.join(self.workdir, "token_positions.json")
+        shutil.copyfile(self.tokens, self.token_copy)
+        launch_file = os.path.join(rospkg.RosPack().get_path("token_inspector"), "launch", "robot_phase2.launch")
+        team = "[%s]" % ", ".join(self.names)
+        self.launch = roslaunch.parent.ROSLaunchParent(
+            roslaunch.rlutil.get_or_generate_uuid(None, False),
+            [(launch_file, ["robot:=" + name, "token_file:=" + self.token_copy, "team:=" + team,
+                            "shutdown_when_finished:=true"]) for name in self.names])
+
+    def tearDown(self):
+        self.launch.shutdown()
+        shutil.rmtree(self.workdir, ignore_errors=True)
+
+    def test_team_phase2(self):
+        records = dict((name, sim_runs.RunRecord()) for name in self.names)
+        bumps = dict((name, []) for name in self.names)
+        for name in self.names:
+            rospy.Subscriber("/sim/%s/true_pose" % name, PoseStamped, lambda m, r=records[name]: r.add_truth(
+                m.header.stamp.to_sec(), planar_from_pose(m.pose)))
+            rospy.Subscriber("/sim/%s/bump" % name, PointStamped,
+                             lambda m, b=bumps[name]: b.append((m.header.stamp.to_sec(), m.point.x, m.point.y)))
+        rospy.Subscriber("/rosout", Log, lambda m: m.name.endswith("/inspector") and m.name.strip("/").split("/")[0]
+                         in records and records[m.name.strip("/").split("/")[0]].add_log(
+                             m.header.stamp.to_sec(), m.msg), queue_size=200)
+        self.launch.start()
+        deadline = rospy.get_time() + TIME_LIMIT
+        while rospy.get_time() < deadline and not rospy.is_shutdown() and not all(
+                record.finished is not None for record in records.values()):
+            rospy.sleep(0.5)
+
+        positions = dict((token.name, token) for token in load_world(rospy.get_param("~map"),
+                                                                     tokens_path=self.tokens).tokens)
+        visits = dict((name, [token for _, token in record.visited]) for name, record in records.items())
+        print("visits %s; bumps %s" % (visits, dict((name, len(b)) for name, b in bumps.items())))
+        for name, record in records.items():
+            self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
+            self.assertTrue(visits[name], "%s visited no token" % name)
+            self.assertEqual(record.unstood_tokens(positions), [], "%s reported a token it was not on: %s"
+                             % (name, record.describe_visits(positions)))
+            self.assertEqual(bumps[name], [], "%s touched a wall or a robot" % name)
+        every_visit = sorted(token for tokens in visits.values() for token in tokens)
+        self.assertEqual(every_visit, sorted(positions), "each token exactly once")
+        self.assertEqual([t.name for t in read_tokens(self.token_copy) if not t.found], [])
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_team_phase2")
+    rostest.rosrun("token_mission", "team_phase2", TeamPhase2, sys.argv)
