@@ -38,6 +38,9 @@ from token_detector.arbiter import Behaviour
 
 # m kept from scan points while backing off, and by the phase 2 runner's turns and escapes.
 RECOVERY_MARGIN = 0.015
+TURN_ROUND_RETRIES = 2      # back-offs in a row at one place before a turn turns the robot round
+TURN_ROUND_SLACK = 1.5      # the time a turn may take, over its angle at turn_speed
+TURN_ROUND_TOLERANCE = 0.05    # rad short of pi a turn round ends: a heading change never exceeds pi
 
 
 class StuckWatch(object):
@@ -114,7 +117,11 @@ class Unstick(Behaviour):
     Stuck again within retry_distance of the last back-off, the way taken
     then led back into the press: this time it starts with the next way and
     goes farther (two, then three times back_distance and turn_back), so the
-    other behaviours start from somewhere else.
+    other behaviours start from somewhere else. The third time and after, a
+    turn turns the robot round (pi rad, given the time it takes): what it keeps
+    pressing into while the scan shows the way clear may be a team mate the
+    LiDAR cannot see, on its way towards it, and a wall follower turned round
+    leaves the way it came.
     """
 
     def __init__(self, window=3.0, min_distance=0.05, min_turn=0.5, max_share=0.2, back_distance=0.08,
@@ -127,7 +134,8 @@ class Unstick(Behaviour):
         self.max_time = float(max_time)
         self.retry_distance = float(retry_distance)
         self.motion_check = DynamicWindowController(safety_margin=RECOVERY_MARGIN)
-        self.escape = None      # (command, start pose, start time, scale, least clearance) while backing off
+        self.escape = None      # while backing off, its stages: [(command, distance, turn, time, least clearance)]
+        self.stage_start = None     # (pose, time) where the stage under way began
         self.retries = 0        # back-offs in a row within retry_distance of each other
         self.escape_start = None    # where the last back-off began
         self.backoffs = 0       # times it took over, for the drivers' logs
@@ -161,14 +169,29 @@ class Unstick(Behaviour):
         self.retries = self.retries + 1 if again else 0
         self.escape_start = pose
         obstacles = percepts.obstacles
+        scale = 1.0 + min(self.retries, 2)
+        way, turn = self.watch.pressed()
+        if way and self.retries >= TURN_ROUND_RETRIES:
+            # Back off first: touching whatever it pressed into, the footprint has no room to turn.
+            back = (-way * self.back_speed, 0.0)
+            self.escape = [self._stage(back, obstacles, scale), (
+                (0.0, -(turn or 1.0) * self.turn_speed), math.inf, math.pi,
+                TURN_ROUND_SLACK * math.pi / self.turn_speed, None)]
+            return
         ways = self._ways_out(obstacles)
-        command = next((c for c in ways if self._allowed(c, obstacles, None)), None)
+        command = next((c for c in ways if self._allowed(c, obstacles, None)), ways[0])
+        self.escape = [self._stage(command, obstacles, scale)]
+
+    def _stage(self, command, obstacles, scale):
+        """(command, distance, turn, time limit, least clearance) of one way out; least is None
+        when the motion check allows it, else the clearance it must keep (it wedged)."""
         least = None
-        if command is None:
+        if not self._allowed(command, obstacles, None):
+            ways = self._ways_out(obstacles)
             clearances = [self._clearance(c, obstacles) for c in ways]
             best = clearances.index(max(clearances))
             command, least = ways[best], clearances[best] - 0.005
-        self.escape = (command, pose, percepts.time, 1.0 + min(self.retries, 2), least)
+        return command, scale * self.back_distance, scale * self.turn_back, self.max_time, least
 
     def applicable(self, percepts):
         return self.escape is not None and percepts.pose is not None
@@ -177,12 +200,16 @@ class Unstick(Behaviour):
         self.backoffs += 1
 
     def act(self, percepts):
-        command, start, started, scale, least = self.escape
-        moved = math.hypot(percepts.pose[0] - start[0], percepts.pose[1] - start[1])
-        turned = abs(normalize_angle(percepts.pose[2] - start[2]))
-        if (moved >= scale * self.back_distance or turned >= scale * self.turn_back
-                or percepts.time - started >= self.max_time or not self._allowed(command, percepts.obstacles, least)):
-            self.escape = None
-            self.watch.reset()
+        command, distance, turn, limit, least = self.escape[0]
+        if self.stage_start is None:
+            self.stage_start = (percepts.pose, percepts.time)
+        (x, y, yaw), started = self.stage_start
+        moved = math.hypot(percepts.pose[0] - x, percepts.pose[1] - y)
+        turned = abs(normalize_angle(percepts.pose[2] - yaw))
+        if (moved >= distance or turned >= min(turn, math.pi - TURN_ROUND_TOLERANCE) or percepts.time - started >= limit
+                or not self._allowed(command, percepts.obstacles, least)):
+            self.escape, self.stage_start = self.escape[1:] or None, None
+            if self.escape is None:
+                self.watch.reset()
             return 0.0, 0.0
         return command

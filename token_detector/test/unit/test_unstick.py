@@ -98,12 +98,12 @@ def test_a_stalled_turn_backs_off_the_roomier_way():
         unstick.observe(Percepts(pose=(0.0, 0.0, 0.0), time=k * STEP, command=(0.0, 1.5),
                                  obstacles=obstacles((0.15, 0.05), (0.15, -0.05))))   # a wall just ahead
     assert unstick.applicable(Percepts(pose=(0.0, 0.0, 0.0)))
-    assert unstick.escape[0][0] < 0.0 and unstick.escape[0][1] == 0.0
+    assert unstick.escape[0][0][0] < 0.0 and unstick.escape[0][0][1] == 0.0
     wall_behind = Unstick()
     for k in range(31):
         wall_behind.observe(Percepts(pose=(0.0, 0.0, 0.0), time=k * STEP, command=(0.0, 1.5),
                                      obstacles=obstacles((-0.2, 0.05), (-0.2, -0.05))))
-    assert wall_behind.escape[0][0] > 0.0
+    assert wall_behind.escape[0][0][0] > 0.0
 
 
 def test_with_both_straight_ways_blocked_it_turns_against_the_turn_it_was_told():
@@ -111,7 +111,7 @@ def test_with_both_straight_ways_blocked_it_turns_against_the_turn_it_was_told()
     unstick = Unstick(turn_speed=0.5)
     for k in range(31):
         unstick.observe(Percepts(pose=(0.0, 0.0, 0.0), time=k * STEP, command=(0.0, 1.5), obstacles=wedge))
-    assert unstick.escape[0] == (0.0, -0.5)
+    assert unstick.escape[0][0] == (0.0, -0.5)
 
 
 def test_wedged_it_takes_the_way_that_keeps_most_room_and_stops_before_touching():
@@ -120,8 +120,31 @@ def test_wedged_it_takes_the_way_that_keeps_most_room_and_stops_before_touching(
     room = obstacles((0.3, 0.0))        # far ahead, nothing behind: backing keeps most room
     for k in range(31):
         unstick.observe(Percepts(pose=(0.0, 0.0, 0.0), time=k * STEP, command=(0.0, 1.5), obstacles=room))
-    assert unstick.escape[0] == (-0.05, 0.0)
+    assert unstick.escape[0][0] == (-0.05, 0.0)
     assert unstick.act(Percepts(pose=(0.0, 0.0, 0.0), time=3.2, obstacles=room)) == (-0.05, 0.0)
     # A point right where the footprint is going ends it.
     assert unstick.act(Percepts(pose=(-0.01, 0.0, 0.0), time=3.3, obstacles=obstacles((-0.15, 0.0)))) == (0.0, 0.0)
     assert unstick.escape is None
+
+
+def test_pressing_into_something_unseen_at_one_place_a_third_time_it_backs_off_and_turns_round():
+    # Nothing in the scan (a team mate below the LiDAR's plane): each back-off leads back into the press.
+    arbiter = Arbiter([Unstick(window=3.0, back_distance=0.08, turn_speed=0.5), Press()])
+    unstick = arbiter.behaviours[0]
+    pose, command, time, stages = (1.0, 1.0, 0.0), None, 0.0, None
+    while time < 60.0 and not (stages is not None and unstick.escape is None):
+        percepts = Percepts(pose=pose, time=time, command=command, obstacles=obstacles())
+        command = arbiter.step(percepts)
+        x, y, yaw = pose
+        if command[0] < 0.0:         # only backing off and turning move it
+            x += command[0] * STEP * math.cos(yaw)
+        yaw += command[1] * STEP
+        pose = (x, y, math.atan2(math.sin(yaw), math.cos(yaw)))
+        if stages is None and unstick.escape is not None and len(unstick.escape) == 2:
+            stages = (unstick.backoffs, [stage[:3] for stage in unstick.escape])
+        time += STEP
+    # Back, then ahead (into the press again), then the third way out: back three times as far (cut
+    # to max_time, 4 s at 5 cm/s), and round.
+    assert stages == (3, [((-0.05, 0.0), 0.24, 1.5), ((0.0, -0.5), math.inf, math.pi)])
+    assert x == pytest.approx(1.0 - 0.08 - 0.20, abs=0.01)
+    assert abs(pose[2]) == pytest.approx(math.pi, abs=0.1)
