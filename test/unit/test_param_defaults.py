@@ -20,10 +20,12 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 NODES = [  # (node script, the parameter file its launch file loads)
     ("current_pos/scripts/robot2map_conversion", "current_pos/param/robot2map_conversion.yaml"),
     ("token_detector/scripts/token_detector", "token_detector/param/token_detector.yaml"),
-    ("token_inspector/scripts/inspector", "token_inspector/param/inspector.yaml"),
+    # The wall followers' ~drive_scan is read by the ros_io helper the inspector calls.
+    (("token_inspector/scripts/inspector", "token_inspector/src/token_inspector/ros_io.py"),
+     "token_inspector/param/inspector.yaml"),
     ("token_inspector/scripts/pathfinder", "token_inspector/param/pathfinder.yaml"),
     ("token_inspector/scripts/teammate_scan", "token_inspector/param/teammate_scan.yaml"),
-    # The team's claims are read by the ros_io helper the scheduler calls.
+    # The team's claims are read by a ros_io helper the scheduler calls.
     (("token_inspector/scripts/scheduler_server", "token_inspector/src/token_inspector/ros_io.py"),
      "token_inspector/param/scheduler.yaml"),
 ]

@@ -44,5 +44,6 @@
       <arg name="required" value="false"/>
     </include>
     <param name="inspector/base_frame" value="$(arg robot)/base_footprint"/>
+    <param name="inspector/drive_scan" value="scan_with_teammates"/>
   </group>
 </launch>

@@ -91,6 +91,11 @@ max_evidence_age: 1.0         # s; older poses and sightings judge no visit (lat
 min_visit_agreement: 0.85
 pixy_signature: 1             # colour signature the token was trained as
 
+# LaserScan topic the wall followers (the localizer's and the runner's) drive on, if fresh; empty: the
+# scan. A team robot's is its scan with its team mates in it (teammate_scan, robot_phase2.launch); the
+# localization and the visit checks always judge the scan itself.
+drive_scan: ""
+
 # Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
 # for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
 # stopped), and drives on when they are back; camera and Pixy silences are only reported.

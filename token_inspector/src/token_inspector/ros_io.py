@@ -43,6 +43,7 @@ CLEAR_WAIT = 5.0       # s to wait for move_base's clear_costmaps service
 FAREWELL = 1.0         # s the last messages get to leave before the node exits
 VISITED_NAMESPACE = "visited"   # marker namespace of the visited tokens (mission_recorder reads it)
 POSE_TF, FEEDBACK = "pose_tf", "feedback"   # the visit evidence's pose sources
+DRIVE_SCAN_LAG = 0.5   # s a drive scan may lag the scan before the wall followers drive on the scan alone
 
 
 def scan_from_msg(msg):
@@ -59,7 +60,9 @@ class Senses(object):
     used, and one dropped under load would leave that estimate unchecked);
     ``pose_tf`` and the Pixy on ``my_pixy/block_data`` to the visit
     evidence; each ``map`` becomes the judge's scan agreement and the free
-    space the approach points are taken from. A token_detector.input_watch.RobotInputs
+    space the approach points are taken from. The wall followers drive on the
+    private ``~drive_scan`` topic while it is fresh (a team robot's scan with its
+    team mates in it), else on ``scan``. A token_detector.input_watch.RobotInputs
     of the input_watch parameters hears of every scan, pose and Pixy
     message; a scan it finds unusable goes nowhere else.
     """
@@ -70,8 +73,12 @@ class Senses(object):
         self.agreement_tolerance = agreement_tolerance
         self.robot_radius, self.snap_radius = robot_radius, snap_radius
         self.scan = None
+        self.drive_scan = None
         self.free_space = None     # GeodesicMap of the latest map: where the robot's centre may go
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=SCANS_KEPT)
+        drive_scan = rospy.get_param("~drive_scan", "")   # a team robot's: its team mates in it
+        if drive_scan:
+            rospy.Subscriber(drive_scan, LaserScan, self.on_drive_scan, queue_size=1)
         rospy.Subscriber("amcl_pose", PoseWithCovarianceStamped, self.on_amcl_pose, queue_size=10)
         rospy.Subscriber("pose_tf", PoseTF, self.on_pose, queue_size=1)
         rospy.Subscriber("my_pixy/block_data", PixyData, self.on_pixy, queue_size=50)
@@ -83,8 +90,11 @@ class Senses(object):
             rospy.sleep(0.2)
 
     def percepts(self):
-        """The wall follower's Percepts of the latest scan."""
-        scan = self.scan
+        """The wall follower's Percepts of the latest scan, or of the latest drive scan (the team
+        mates in it) when that is no older than DRIVE_SCAN_LAG behind it."""
+        scan, drive = self.scan, self.drive_scan
+        if drive is not None and (scan.header.stamp - drive.header.stamp).to_sec() <= DRIVE_SCAN_LAG:
+            scan = drive
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
                                   scan.range_max, pose=self.evidence.pose(POSE_TF), time=rospy.get_time())
 
@@ -97,6 +107,9 @@ class Senses(object):
             return
         self.scan = msg
         self.log_verdict(self.judge.on_scan(scan_from_msg(msg)))
+
+    def on_drive_scan(self, msg):
+        self.drive_scan = msg
 
     def on_amcl_pose(self, msg):
         self.log_verdict(self.judge.on_estimate(estimate_from_covariance(
