@@ -37,6 +37,9 @@ POLL = 2.0           # wall s between looks at the recording
 STARTUP = 120.0      # wall s the nodes may take before the sim clock runs
 STOP_GRACE = 30.0    # wall s for roslaunch to stop its nodes after SIGINT
 TEAM_SPACING = 0.5   # m at least between two robots' start poses
+# A team's log lines name their node (/tb3_0/inspector), rospy's and roscpp's alike; the time
+# stays where progress_lines finds it.
+TEAM_LOG = '[${severity}] [${time}]: [${node}] ${message}'
 
 
 def free_port():
@@ -75,7 +78,7 @@ class RunResult(object):
 # Lines of a phase's output worth showing on a terminal: the recorder's
 # progress, the phases' milestones, and whatever went wrong.
 PROGRESS = re.compile(r'^\[mission\]|Initial roundtrip|token_detector: (token \d+ at|map saved)'
-                      r'|inspector: (localized at|token \d+ visited)|^Finished|FATAL|ERROR')
+                      r'|inspector: (localized at|token \d+ visited)|^Finished|/inspector\] Finished|FATAL|ERROR')
 
 
 def progress_lines(line):
@@ -89,18 +92,19 @@ def worlds_dir():
     return os.path.join(rospkg.RosPack().get_path('labyrinth_sim'), 'worlds')
 
 
-def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=None, done=None):
+def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=None, done=None, environment=()):
     """One phase (run 'phase1' or 'phase2') of launch/LAUNCH_FILE with the recorder; a RunResult.
 
     arguments: roslaunch arguments (name: value) besides the recorder's and
     speed; timeout: sim seconds after which the phase is stopped;
     progress: called with every output line (all of them go to RUN.log);
     done(runs): True when the recording's runs say the phase is over (a team's
-    launch goes on after each robot's inspector ends), None: when the launch ends.
+    launch goes on after each robot's inspector ends), None: when the launch ends;
+    environment: (name, value) pairs for the launch's environment.
     """
     recording = os.path.join(output_dir, RECORDING)
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, **dict(environment))
     package = rospkg.RosPack().get_path('token_mission')
     repo = os.path.dirname(package)  # the package sits in the repository root, next to launch/
     arguments = dict(arguments, speed='%g' % speed, output=recording, run=run)
@@ -239,7 +243,7 @@ def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0
                       'token_file': phase2_token_file(output_dir), 'robots': fault_argument(robots),
                       'seed': '%d' % seed, 'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
                       'faults': fault_argument(faults)},
-                     output_dir, speed, timeout, progress, done=all_done)
+                     output_dir, speed, timeout, progress, done=all_done, environment=[('ROSCONSOLE_FORMAT', TEAM_LOG)])
 
 
 def phase1_distances(output_dir):
