@@ -45,5 +45,7 @@
     </include>
     <param name="inspector/base_frame" value="$(arg robot)/base_footprint"/>
     <param name="inspector/drive_scan" value="scan_with_teammates"/>
+    <!-- Two robots that have not localized meet blind: the third back-off at one place turns round. -->
+    <param name="inspector/unstick/turn_round_after" value="2"/>
   </group>
 </launch>

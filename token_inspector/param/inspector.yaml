@@ -77,6 +77,10 @@ unstick:
   turn_speed: 0.5
   max_time: 4.0
   retry_distance: 0.3
+  # The 3rd back-off in a row at one place (2: after two) turns the robot round when the scan shows
+  # the way it pressed clear: a team mate the LiDAR cannot see (robot_phase2.launch sets 2; 0: never).
+  # A robot alone keeps 0: on the lab world one of 30 wall starts then stayed within 0.3 m of it.
+  turn_round_after: 0
 
 # Visit: the robot stands on the token.
 # m, base within this of the centre by the localized pose: half a 10 cm token less amcl's error.

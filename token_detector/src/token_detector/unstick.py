@@ -38,7 +38,6 @@ from token_detector.arbiter import Behaviour
 
 # m kept from scan points while backing off, and by the phase 2 runner's turns and escapes.
 RECOVERY_MARGIN = 0.015
-TURN_ROUND_RETRIES = 2      # back-offs in a row at one place before a turn turns the robot round
 TURN_ROUND_SLACK = 1.5      # the time a turn may take, over its angle at turn_speed
 TURN_ROUND_TOLERANCE = 0.05    # rad short of pi a turn round ends: a heading change never exceeds pi
 
@@ -117,15 +116,16 @@ class Unstick(Behaviour):
     Stuck again within retry_distance of the last back-off, the way taken
     then led back into the press: this time it starts with the next way and
     goes farther (two, then three times back_distance and turn_back), so the
-    other behaviours start from somewhere else. The third time and after, a
-    turn turns the robot round (pi rad, given the time it takes): what it keeps
-    pressing into while the scan shows the way clear may be a team mate the
-    LiDAR cannot see, on its way towards it, and a wall follower turned round
+    other behaviours start from somewhere else. With turn_round_after n (0:
+    never), the n + 1-th back-off in a row and after, if the scan shows the way
+    it pressed clear, back off farther and turn round (pi rad, given the time it
+    takes): what it keeps pressing into there is something the LiDAR cannot see,
+    such as a team mate on its way towards it, and a wall follower turned round
     leaves the way it came.
     """
 
     def __init__(self, window=3.0, min_distance=0.05, min_turn=0.5, max_share=0.2, back_distance=0.08,
-                 back_speed=0.05, turn_back=0.5, turn_speed=0.5, max_time=4.0, retry_distance=0.3):
+                 back_speed=0.05, turn_back=0.5, turn_speed=0.5, max_time=4.0, retry_distance=0.3, turn_round_after=0):
         self.watch = StuckWatch(window, min_distance, min_turn, max_share)
         self.back_distance = float(back_distance)
         self.back_speed = float(back_speed)
@@ -133,6 +133,7 @@ class Unstick(Behaviour):
         self.turn_speed = float(turn_speed)
         self.max_time = float(max_time)
         self.retry_distance = float(retry_distance)
+        self.turn_round_after = int(turn_round_after)
         self.motion_check = DynamicWindowController(safety_margin=RECOVERY_MARGIN)
         self.escape = None      # while backing off, its stages: [(command, distance, turn, time, least clearance)]
         self.stage_start = None     # (pose, time) where the stage under way began
@@ -171,7 +172,8 @@ class Unstick(Behaviour):
         obstacles = percepts.obstacles
         scale = 1.0 + min(self.retries, 2)
         way, turn = self.watch.pressed()
-        if way and self.retries >= TURN_ROUND_RETRIES:
+        if (way and 0 < self.turn_round_after <= self.retries
+                and self._allowed((way * self.back_speed, 0.0), obstacles, None)):
             # Back off first: touching whatever it pressed into, the footprint has no room to turn.
             back = (-way * self.back_speed, 0.0)
             self.escape = [self._stage(back, obstacles, scale), (

@@ -129,7 +129,7 @@ def test_wedged_it_takes_the_way_that_keeps_most_room_and_stops_before_touching(
 
 def test_pressing_into_something_unseen_at_one_place_a_third_time_it_backs_off_and_turns_round():
     # Nothing in the scan (a team mate below the LiDAR's plane): each back-off leads back into the press.
-    arbiter = Arbiter([Unstick(window=3.0, back_distance=0.08, turn_speed=0.5), Press()])
+    arbiter = Arbiter([Unstick(window=3.0, back_distance=0.08, turn_speed=0.5, turn_round_after=2), Press()])
     unstick = arbiter.behaviours[0]
     pose, command, time, stages = (1.0, 1.0, 0.0), None, 0.0, None
     while time < 60.0 and not (stages is not None and unstick.escape is None):
@@ -148,3 +148,25 @@ def test_pressing_into_something_unseen_at_one_place_a_third_time_it_backs_off_a
     assert stages == (3, [((-0.05, 0.0), 0.24, 1.5), ((0.0, -0.5), math.inf, math.pi)])
     assert x == pytest.approx(1.0 - 0.08 - 0.20, abs=0.01)
     assert abs(pose[2]) == pytest.approx(math.pi, abs=0.1)
+
+
+def test_pressing_into_a_wall_it_sees_it_does_not_turn_round():
+    arbiter = Arbiter([Unstick(window=3.0, turn_round_after=2), Press()])
+    unstick = arbiter.behaviours[0]
+    wall = obstacles(*[(0.09, y) for y in np.linspace(-0.3, 0.3, 13)])     # the wall it touches, in view
+    pose, command, time, most_stages = (0.0, 0.0, 0.0), None, 0.0, 0
+    while time < 40.0:
+        command = arbiter.step(Percepts(pose=pose, time=time, command=command, obstacles=wall))
+        most_stages = max(most_stages, len(unstick.escape or []))
+        time += STEP
+    assert unstick.backoffs >= 3 and most_stages == 1
+
+
+def test_without_turn_round_after_it_never_turns_round():
+    arbiter = Arbiter([Unstick(window=3.0), Press()])
+    unstick, most_stages, time, command = arbiter.behaviours[0], 0, 0.0, None
+    while time < 40.0:
+        command = arbiter.step(Percepts(pose=(0.0, 0.0, 0.0), time=time, command=command, obstacles=obstacles()))
+        most_stages = max(most_stages, len(unstick.escape or []))
+        time += STEP
+    assert unstick.backoffs >= 3 and most_stages == 1
