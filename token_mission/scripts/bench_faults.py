@@ -26,7 +26,7 @@ import numpy as np
 from labyrinth_sim.world_loaders import load_world, resolve_world
 from token_mission import sim_runs
 from token_mission.report import ReportError, make_report
-from token_mission.sim_run import fault_argument, run_phase1, worlds_dir
+from token_mission.sim_run import yaml_argument, run_phase1, worlds_dir
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 LAB_MAP = os.path.join(ROOT, "maps", "lab", "7token_round", "saved-map.yaml")
@@ -117,7 +117,7 @@ def phase2_row(fault, seed, lab_map, out):
                "--runs", "1", "--seed", str(seed), "--strategies", "shortest_tour", "--speed", "5",
                "--worlds", lab_map, "--logs", os.path.join(out, "phase2_%s_%d" % (fault["kind"] if fault else "none",
                                                                                  seed)),
-               "--faults", fault_argument([fault] if fault else [])]
+               "--faults", yaml_argument([fault] if fault else [])]
     lines = subprocess.run(command, stdout=subprocess.PIPE, universal_newlines=True, check=False).stdout.splitlines()
     runs = [json.loads(line.split(": ", 1)[1]) for line in lines if " run 0 shortest_tour: " in line]
     if not runs:

@@ -159,7 +159,7 @@ class MissionError(Exception):
     """The mission cannot go on (an unknown world, phase 1 left no map or tokens)."""
 
 
-def fault_argument(items):
+def yaml_argument(items):
     """The launch argument of a list of mappings (faults, robots): YAML on one line."""
     return yaml.safe_dump(list(items), default_flow_style=True, width=float('inf')).strip()
 
@@ -181,7 +181,7 @@ def run_phase1(world, num_tokens, output_dir, speed=8.0, timeout=1800.0, seed=0,
         os.remove(recording)
     arguments = {'world': world, 'num_tokens': '%d' % num_tokens, 'output_dir': output_dir,
                  'seed': '%d' % seed, 'open_rviz': str(rviz).lower(), 'debug': str(debug).lower(),
-                 'faults': fault_argument(faults)}
+                 'faults': yaml_argument(faults)}
     if search_driver is not None:
         arguments['search_driver'] = search_driver
     return run_phase('phase1', 'sim_phase1.launch', arguments, output_dir, speed, timeout, progress)
@@ -216,7 +216,7 @@ def run_phase2(world, output_dir, start, speed=8.0, timeout=1800.0, seed=0, rviz
                       'start_x': '%.3f' % start[0], 'start_y': '%.3f' % start[1], 'start_yaw': '%.3f' % start[2],
                       'seed': '%d' % seed, 'open_rviz': str(rviz).lower(),
                       'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
-                      'faults': fault_argument(faults)},
+                      'faults': yaml_argument(faults)},
                      output_dir, speed, timeout, progress)
 
 
@@ -240,9 +240,9 @@ def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0
         return all(part is not None and stopped_by_itself(part.phase_events()) for part in parts)
     return run_phase('phase2', 'sim_team_phase2.launch',
                      {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE),
-                      'token_file': phase2_token_file(output_dir), 'robots': fault_argument(robots),
+                      'token_file': phase2_token_file(output_dir), 'robots': yaml_argument(robots),
                       'seed': '%d' % seed, 'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
-                      'faults': fault_argument(faults)},
+                      'faults': yaml_argument(faults)},
                      output_dir, speed, timeout, progress, done=all_done, environment=[('ROSCONSOLE_FORMAT', TEAM_LOG)])
 
 
