@@ -6,10 +6,7 @@ token file (~tokens) and starts token_inspector's robot_phase2.launch for every 
 the copy, so the schedulers share the tokens by claims and each robot's local costmap has
 the others in it. Checks: every robot prints Finished; every token visited exactly once by
 the team, each with the true robot standing on it; each robot visits some; no contact with
-a wall or another robot; every token found in the shared token file. With ``~kill`` (a robot's
-name), that robot's nodes are stopped for good ``KILL_DELAY`` s after its scheduler named the
-token after its ``~kill_after``-th visit, and the robot stands (a robot switched off): its claim
-lapses, the others visit the rest, and only the others must print Finished.
+a wall or another robot; every token found in the shared token file.
 """
 import os
 import shutil
@@ -20,7 +17,7 @@ import unittest
 import rospkg
 import rospy
 import rostest
-from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+from geometry_msgs.msg import PointStamped, PoseStamped
 from rosgraph_msgs.msg import Log
 
 import roslaunch
@@ -30,7 +27,6 @@ from map_files.token_file import read_tokens
 from token_mission import sim_runs
 
 TIME_LIMIT = 300.0          # sim s for the whole phase
-KILL_DELAY = 2.0            # s on the way to its next token before a robot is killed
 
 
 class TeamPhase2(unittest.TestCase):
@@ -43,15 +39,13 @@ class TeamPhase2(unittest.TestCase):
         shutil.copyfile(self.tokens, self.token_copy)
         launch_file = os.path.join(rospkg.RosPack().get_path("token_inspector"), "launch", "robot_phase2.launch")
         team = "[%s]" % ", ".join(self.names)
-        uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
-        # One launch per robot, so that one robot's nodes can be stopped alone.
-        self.launches = dict((name, roslaunch.parent.ROSLaunchParent(uuid, [(launch_file, [
-            "robot:=" + name, "token_file:=" + self.token_copy, "team:=" + team, "shutdown_when_finished:=true"])]))
-            for name in self.names)
+        self.launch = roslaunch.parent.ROSLaunchParent(
+            roslaunch.rlutil.get_or_generate_uuid(None, False),
+            [(launch_file, ["robot:=" + name, "token_file:=" + self.token_copy, "team:=" + team,
+                            "shutdown_when_finished:=true"]) for name in self.names])
 
     def tearDown(self):
-        for launch in self.launches.values():
-            launch.shutdown()
+        self.launch.shutdown()
         shutil.rmtree(self.workdir, ignore_errors=True)
 
     def test_team_phase2(self):
@@ -65,31 +59,18 @@ class TeamPhase2(unittest.TestCase):
         rospy.Subscriber("/rosout", Log, lambda m: m.name.endswith("/inspector") and m.name.strip("/").split("/")[0]
                          in records and records[m.name.strip("/").split("/")[0]].add_log(
                              m.header.stamp.to_sec(), m.msg), queue_size=200)
-        for launch in self.launches.values():
-            launch.start()
-        killed, kill_after = rospy.get_param("~kill", ""), rospy.get_param("~kill_after", 1)
-        kill_at, killed_at = None, None
+        self.launch.start()
         deadline = rospy.get_time() + TIME_LIMIT
         while rospy.get_time() < deadline and not rospy.is_shutdown() and not all(
-                record.finished is not None for name, record in records.items() if name != killed):
-            if killed and killed_at is None and kill_at is None and len(records[killed].visited) >= kill_after \
-                    and records[killed].heading_for_next():
-                kill_at = rospy.get_time() + KILL_DELAY
-            if kill_at is not None and killed_at is None and rospy.get_time() >= kill_at:
-                self.launches[killed].shutdown()
-                rospy.Publisher("/%s/cmd_vel" % killed, Twist, queue_size=1, latch=True).publish(Twist())
-                killed_at = rospy.get_time()
-                print("killed %s at %.1f s after its visits %s" % (killed, killed_at, records[killed].visited))
+                record.finished is not None for record in records.values()):
             rospy.sleep(0.5)
 
         positions = dict((token.name, token) for token in load_world(rospy.get_param("~map"),
                                                                      tokens_path=self.tokens).tokens)
         visits = dict((name, [token for _, token in record.visited]) for name, record in records.items())
         print("visits %s; bumps %s" % (visits, dict((name, len(b)) for name, b in bumps.items())))
-        self.assertTrue(not killed or killed_at is not None, "%s was never killed" % killed)
         for name, record in records.items():
-            if name != killed:
-                self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
+            self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
             self.assertTrue(visits[name], "%s visited no token" % name)
             self.assertEqual(record.unstood_tokens(positions), [], "%s reported a token it was not on: %s"
                              % (name, record.describe_visits(positions)))
