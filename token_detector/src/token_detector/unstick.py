@@ -176,24 +176,28 @@ class Unstick(Behaviour):
                 and self._allowed((way * self.back_speed, 0.0), obstacles, None)):
             # Back off first: touching whatever it pressed into, the footprint has no room to turn.
             back = (-way * self.back_speed, 0.0)
-            self.escape = [self._stage(back, obstacles, scale), (
-                (0.0, -(turn or 1.0) * self.turn_speed), math.inf, math.pi,
-                TURN_ROUND_SLACK * math.pi / self.turn_speed, None)]
-            return
-        ways = self._ways_out(obstacles)
-        command = next((c for c in ways if self._allowed(c, obstacles, None)), ways[0])
-        self.escape = [self._stage(command, obstacles, scale)]
+            command, least = ((back, None) if self._allowed(back, obstacles, None)
+                              else self._widest(self._ways_out(obstacles), obstacles))
+            turn_round = ((0.0, -(turn or 1.0) * self.turn_speed), math.inf, math.pi,
+                          TURN_ROUND_SLACK * math.pi / self.turn_speed, None)
+        else:
+            command, least = self._choose(self._ways_out(obstacles), obstacles)
+            turn_round = None
+        self.escape = [(command, scale * self.back_distance, scale * self.turn_back, self.max_time, least)]
+        if turn_round is not None:
+            self.escape.append(turn_round)
 
-    def _stage(self, command, obstacles, scale):
-        """(command, distance, turn, time limit, least clearance) of one way out; least is None
-        when the motion check allows it, else the clearance it must keep (it wedged)."""
-        least = None
-        if not self._allowed(command, obstacles, None):
-            ways = self._ways_out(obstacles)
-            clearances = [self._clearance(c, obstacles) for c in ways]
-            best = clearances.index(max(clearances))
-            command, least = ways[best], clearances[best] - 0.005
-        return command, scale * self.back_distance, scale * self.turn_back, self.max_time, least
+    def _choose(self, ways, obstacles):
+        """(command, least): the first of ways the motion check allows (least None), else _widest's."""
+        allowed = next((c for c in ways if self._allowed(c, obstacles, None)), None)
+        return (allowed, None) if allowed is not None else self._widest(ways, obstacles)
+
+    def _widest(self, ways, obstacles):
+        """(command, least): wedged, the way that keeps the footprint farthest from the scan's points,
+        and the clearance it must keep."""
+        clearances = [self._clearance(c, obstacles) for c in ways]
+        best = clearances.index(max(clearances))
+        return ways[best], clearances[best] - 0.005
 
     def applicable(self, percepts):
         return self.escape is not None and percepts.pose is not None
