@@ -12,6 +12,11 @@ import numpy as np
 from grid_navigation.planar import compose, inverse
 
 
+def robot_names(team):
+    """The names of a team given as names or as the simulator's robots list ({name: ..., x: ...})."""
+    return [entry["name"] if isinstance(entry, dict) else str(entry) for entry in team]
+
+
 def body_centres(teammates, scan_pose, body_offset):
     """(x, y) in the scan's frame of each team mate's body centre.
 

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from token_inspector.teammates import body_centres, cut_at_bodies
+from token_inspector.teammates import body_centres, cut_at_bodies, robot_names
 
 # A 360-beam scan, one beam per degree from straight ahead, every beam 3 m to a wall.
 ANGLE_MIN, INCREMENT, RANGE_MIN = 0.0, math.radians(1.0), 0.12
@@ -46,3 +46,8 @@ def test_body_centres_are_taken_into_the_scans_frame():
     # behind its axle is at (1, 3.032), 2.032 m straight ahead of the LiDAR.
     (x, y), = body_centres([(1.0, 3.0, -math.pi / 2)], (1.0, 1.0, math.pi / 2), -0.032)
     assert x == pytest.approx(2.032) and y == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_team_is_named_by_names_or_by_the_simulators_robots_list():
+    assert robot_names(["tb3_0", "tb3_1"]) == ["tb3_0", "tb3_1"]
+    assert robot_names([{"name": "tb3_0", "x": 1.0}, {"name": "tb3_1", "x": 2.0}]) == ["tb3_0", "tb3_1"]

@@ -252,7 +252,8 @@ def team_metrics(members):
         with_robot = [(t, robot_contact(run, t, others)) for t, _, _ in run.bumps]
         contacts += count_bumps([t for t, robot_hit in with_robot if robot_hit])
         walls += count_bumps([t for t, robot_hit in with_robot if not robot_hit])
-    ends = [run.phase_events()[-1][0] if stopped_by_itself(run.phase_events()) else None for run in members.values()]
+    events = [run.phase_events() for run in members.values()]
+    ends = [changes[-1][0] if stopped_by_itself(changes) else None for changes in events]
     return {"robots": len(members), "visits": visits, "tokens_visited": len(set(every_visit)),
             "visited_twice": len(every_visit) - len(set(every_visit)), "robot_contacts": contacts,
             "wall_bumps": walls, "makespan": None if None in ends else max(ends),

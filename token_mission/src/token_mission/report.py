@@ -66,9 +66,10 @@ def centimetres(value):
 def summary_lines(report):
     """A few short lines per phase (the panel of the picture and summary.txt)."""
     lines = []
-    for phase in report['runs']:
-        m = report[phase]
-        lines.append('Phase %s%s' % (phase[5], ', ' + phase.split('/')[1] if '/' in phase else ''))
+    for name in report['runs']:
+        m = report[name]
+        phase, _, robot = name.partition('/')
+        lines.append('Phase %s%s' % (phase[-1], ', ' + robot if robot else ''))
         if 'tokens_true' in m:
             lines.append('  tokens %d/%d found, %d registered' % (m['tokens_found'], m['tokens_true'],
                                                               m['tokens_registered']))

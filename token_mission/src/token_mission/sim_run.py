@@ -49,20 +49,17 @@ def free_port():
         return probe.getsockname()[1]
 
 
-def recorded_sim_time(path, run):
-    """The sim time run (or its team's parts, RUN/ROBOT) of the recording reached; 0 before any."""
+def recorded_runs(path):
+    """The recording's runs so far; none before it is first written."""
     try:
-        runs = read_recording(path)
+        return read_recording(path)
     except RecordingError:
-        return 0.0  # not written yet
+        return {}
+
+
+def recorded_sim_time(runs, run):
+    """The sim time run (or its team's parts, RUN/ROBOT) reached in runs; 0 before any."""
     return max([0.0] + [part.end_time for name, part in runs.items() if name.split('/')[0] == run])
-
-
-def recorded_end(path, done):
-    try:
-        return done(read_recording(path))
-    except RecordingError:
-        return False
 
 
 class RunResult(object):
@@ -130,9 +127,10 @@ def run_phase(run, launch_file, arguments, output_dir, speed, timeout, progress=
         try:
             while launch.poll() is None:
                 time.sleep(POLL)
-                if recorded_sim_time(recording, run) > timeout or time.time() > deadline:
+                runs = recorded_runs(recording)
+                if recorded_sim_time(runs, run) > timeout or time.time() > deadline:
                     break
-                if done is not None and recorded_end(recording, done):
+                if done is not None and done(runs):
                     stop_launch(launch)
         except KeyboardInterrupt:
             # Ctrl-C reaches only this process (roslaunch has a session of its own): pass it on.
