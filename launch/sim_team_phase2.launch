@@ -3,11 +3,12 @@
        start poses in a labyrinth whose map and tokens phase 1 saved. One map_server; each
        robot's amcl, move_base, pose transformer, pathfinder, scheduler and inspector in its
        namespace (token_inspector robot_phase2.launch); the schedulers share one token file and
-       divide the tokens by claims on /team/claims. -->
+       divide the tokens by coordination on /team/claims (central: with the team planner). -->
   <arg name="world" default="lab" doc="Simulator world (see labyrinth_sim simulation.launch); a map_server map makes map = sim_world"/>
   <arg name="map_file" doc="map_server YAML of the known labyrinth (phase 1's saved-map.yaml)"/>
   <arg name="token_file" doc="A COPY of phase 1's token_positions.json: the schedulers write the found flags into it"/>
   <arg name="robots" doc="The team, a YAML list of the simulator's robots named tb3_0 to tb3_3, e.g. [{name: tb3_0, x: 1.0, y: 1.5, yaw: 0.0}, {name: tb3_1, ...}] (sim_world frame): each named one gets its phase 2 nodes"/>
+  <arg name="coordination" default="claims" doc="How the team shares the tokens: found (the seed's option 1), claims (option 2) or central (option 3, one team planner)"/>
   <arg name="strategy" default="shortest_tour" doc="Scheduler strategy: shortest_tour or the seed's nearest"/>
   <arg name="speed" default="3" doc="Simulation speed, multiple of real time (0: as fast as possible)"/>
   <arg name="seed" default="0" doc="Seed of the simulator's noise (robot i's: seed + i)"/>
@@ -23,11 +24,16 @@
     <arg name="robots" value="$(arg robots)"/>
   </include>
   <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
+  <include if="$(eval coordination == 'central')" file="$(find token_inspector)/launch/team_planner.launch">
+    <arg name="token_file" value="$(arg token_file)"/>
+    <arg name="team" value="$(arg robots)"/>
+  </include>
   <!-- roslaunch cannot loop over a list: one include per possible name, each if the team has it. -->
   <include if="$(eval 'tb3_0' in robots)" file="$(find token_inspector)/launch/robot_phase2.launch">
     <arg name="robot" value="tb3_0"/>
     <arg name="token_file" value="$(arg token_file)"/>
     <arg name="team" value="$(arg robots)"/>
+    <arg name="coordination" value="$(arg coordination)"/>
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="debug" value="$(arg debug)"/>
     <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
@@ -36,6 +42,7 @@
     <arg name="robot" value="tb3_1"/>
     <arg name="token_file" value="$(arg token_file)"/>
     <arg name="team" value="$(arg robots)"/>
+    <arg name="coordination" value="$(arg coordination)"/>
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="debug" value="$(arg debug)"/>
     <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
@@ -44,6 +51,7 @@
     <arg name="robot" value="tb3_2"/>
     <arg name="token_file" value="$(arg token_file)"/>
     <arg name="team" value="$(arg robots)"/>
+    <arg name="coordination" value="$(arg coordination)"/>
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="debug" value="$(arg debug)"/>
     <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>
@@ -52,6 +60,7 @@
     <arg name="robot" value="tb3_3"/>
     <arg name="token_file" value="$(arg token_file)"/>
     <arg name="team" value="$(arg robots)"/>
+    <arg name="coordination" value="$(arg coordination)"/>
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="debug" value="$(arg debug)"/>
     <arg name="shutdown_when_finished" value="$(arg shutdown_when_finished)"/>

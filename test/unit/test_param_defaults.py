@@ -25,6 +25,7 @@ NODES = [  # (node script, the parameter file its launch file loads)
      "token_inspector/param/inspector.yaml"),
     ("token_inspector/scripts/pathfinder", "token_inspector/param/pathfinder.yaml"),
     ("token_inspector/scripts/teammate_scan", "token_inspector/param/teammate_scan.yaml"),
+    ("token_inspector/scripts/team_planner", "token_inspector/param/team_planner.yaml"),
     # The team's claims are read by a ros_io helper the scheduler calls.
     (("token_inspector/scripts/scheduler_server", "token_inspector/src/token_inspector/ros_io.py"),
      "token_inspector/param/scheduler.yaml"),

@@ -2,13 +2,14 @@
   <!-- Phase 2 of one robot of a team, in its namespace (robot:=tb3_0): its amcl and move_base
        (robot_navigation.launch), pose transformer, pathfinder, scheduler and inspector, on the one
        map that map_server serves on /map. The robots' schedulers share the token file and
-       divide the tokens by claims on team_claims (token_inspector/TokenClaim, see
-       scheduler.launch); each robot localizes on its own and prints Finished when the team
-       has visited every token. -->
+       divide the tokens by coordination, telling each other on team_claims
+       (token_inspector/TokenClaim, see scheduler.launch); each robot localizes on its own and
+       prints Finished when the team has visited every token. -->
   <arg name="robot" doc="The robot's name: its namespace and frame prefix (tb3_0, tb3_1, ...)"/>
   <arg name="token_file" doc="The team's token file (a COPY of phase 1's): every scheduler writes the found flags into it"/>
   <arg name="team" doc="The team: a YAML list of its robots' names, or the simulator's robots list (their names count)"/>
   <arg name="team_claims" default="/team/claims" doc="TokenClaim topic the robots' schedulers share the tokens on"/>
+  <arg name="coordination" default="claims" doc="How the team shares the tokens: found, claims or central (start team_planner.launch once for the team)"/>
   <arg name="strategy" default="shortest_tour" doc="Scheduler strategy: shortest_tour or the seed's nearest"/>
   <arg name="debug" default="false" doc="Show the inspector's debug messages"/>
   <arg name="shutdown_when_finished" default="false" doc="The inspector exits after Finished (the others go on)"/>
@@ -37,6 +38,7 @@
       <arg name="token_file" value="$(arg token_file)"/>
       <arg name="strategy" value="$(arg strategy)"/>
       <arg name="team_claims" value="$(arg team_claims)"/>
+      <arg name="coordination" value="$(arg coordination)"/>
     </include>
     <include file="$(find token_inspector)/launch/token_inspector.launch">
       <arg name="debug" value="$(arg debug)"/>

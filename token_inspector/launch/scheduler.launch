@@ -7,6 +7,8 @@
        doc="Parameter file (strategy)"/>
   <arg name="team_claims" default=""
        doc="For a robot of a team (launched in its namespace): the TokenClaim topic the robots' schedulers share the tokens on, e.g. /team/claims; empty for a robot alone"/>
+  <arg name="coordination" default="claims"
+       doc="How a team shares the tokens: found (leave the visited ones), claims (and the ones others approach) or central (team_planner.launch plans for all)"/>
 
   <!-- Started again if it dies: it keeps the found flags in its token file and its skip counts
        in ~skips. A new launch starts with no token given up (roslaunch sets this once, not on a
@@ -17,5 +19,6 @@
     <param name="token_file" value="$(arg token_file)"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="team_claims" value="$(arg team_claims)"/>
+    <param name="coordination" value="$(arg coordination)"/>
   </node>
 </launch>

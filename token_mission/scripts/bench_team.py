@@ -1,17 +1,19 @@
 #!/usr/bin/env python3
-"""The team benchmark (issue 19): phase 2 with 1 to 4 robots sharing the tokens by claims, one table.
+"""The team benchmark (issue 19): phase 2 with 1 to 4 robots sharing the tokens, one table.
 
-    bench_team.py [--worlds lab random:0] [--robots 1 2 3] [--starts 5] [--speed 3] [--seed 0] [--out DIR]
+    bench_team.py [--worlds lab random:0] [--robots 1 2 3] [--coordinations claims central] [--starts 5]
+                  [--speed 3] [--seed 0] [--out DIR]
 
 Per world, phase 1 once (token_mission.sim_run.run_phase1, into OUT/WORLD/; a folder that
 already holds phase 1's map, tokens and recording is reused), then for every start set
-S < --starts and team size N a team phase 2 (launch/sim_team_phase2.launch: each robot's
-amcl, move_base, scheduler and inspector, the team mates in each local costmap) in
-OUT/WORLD/startsS-robotsN/. Start set S is --seed + S's kidnapped starts (sim_run.kidnapped_starts),
-robot i at its i-th for every N, so the team sizes start alike. A row per run: tokens visited/in
-the token file, tokens visited twice, robot-robot contacts, wall bumps, makespan (sim s from
-the simulator's start, localization included, until the last robot was done; '!' when one was
-not done at the timeout), total distance (m) and wall time. A team of one is the team launch
+S < --starts, team size N and coordination C a team phase 2 (launch/sim_team_phase2.launch:
+each robot's amcl, move_base, scheduler and inspector, the team mates in each local costmap) in
+OUT/WORLD/startsS-robotsN-C/; a team of one runs once per start set, whatever C. Start set S
+is --seed + S's kidnapped starts (sim_run.kidnapped_starts), robot i at its i-th for every N,
+so the team sizes start alike. A row per run: tokens visited/in the token file, tokens visited
+twice, robot-robot contacts, wall bumps, makespan (sim s from the simulator's start,
+localization included, until the last robot was done; '!' when one was not done at the
+timeout), total distance (m) and wall time. A team of one is the team launch
 with one robot (tb3_0).
 """
 import argparse
@@ -28,9 +30,9 @@ from token_mission.report import MAP_FILE, RECORDING_FILE, TOKEN_FILE
 from token_mission.sim_run import (MissionError, kidnapped_starts, phase1_distances, run_phase1, run_team_phase2,
                                    worlds_dir)
 
-COLUMNS = ('world', 'robots', 'starts', 'visited', 'twice', 'contacts', 'wall bumps', 'makespan s', 'distance m',
-           'wall s')
-WIDTHS = (18, 7, 7, 8, 6, 9, 11, 11, 11, 7)
+COLUMNS = ('world', 'robots', 'mode', 'starts', 'visited', 'twice', 'contacts', 'wall bumps', 'makespan s',
+           'distance m', 'wall s')
+WIDTHS = (18, 7, 8, 7, 8, 6, 9, 11, 11, 11, 7)
 PHASE1_FILES = (MAP_FILE, MAP_FILE.replace('.yaml', '.pgm'), TOKEN_FILE, RECORDING_FILE)
 
 
@@ -45,27 +47,29 @@ def phase1(world, out, speed, seed, timeout):
     return phase1_distances(out)
 
 
-def team_run(world, phase1_out, out, starts, speed, seed, timeout):
+def team_run(world, phase1_out, out, starts, speed, seed, timeout, coordination):
     """One team phase 2 in out (phase 1's files copied in); team_metrics of its recording."""
     os.makedirs(out, exist_ok=True)
     for name in PHASE1_FILES:
         shutil.copyfile(os.path.join(phase1_out, name), os.path.join(out, name))
-    run_team_phase2(world, out, starts, speed, timeout, seed)
+    run_team_phase2(world, out, starts, speed, timeout, seed, coordination=coordination)
     runs = read_recording(os.path.join(out, RECORDING_FILE))
     return team_metrics(dict((name.split('/')[1], run) for name, run in runs.items() if name.startswith('phase2/')))
 
 
-def row(world, robots, start_set, figures, tokens, wall):
+def row(world, robots, coordination, start_set, figures, tokens, wall):
     makespan = figures['makespan']
-    return (world, robots, start_set, '%d/%d' % (figures['tokens_visited'], tokens), figures['visited_twice'],
-            figures['robot_contacts'], figures['wall_bumps'], '-!' if makespan is None else '%.0f' % makespan,
-            '%.1f' % figures['distance'], '%.0f' % wall)
+    return (world, robots, coordination, start_set, '%d/%d' % (figures['tokens_visited'], tokens),
+            figures['visited_twice'], figures['robot_contacts'], figures['wall_bumps'],
+            '-!' if makespan is None else '%.0f' % makespan, '%.1f' % figures['distance'], '%.0f' % wall)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--worlds', nargs='*', default=['lab', 'random:0'], help='shipped worlds, paths or random:N')
     parser.add_argument('--robots', nargs='*', type=int, default=[1, 2, 3], help='team sizes (1 to 4)')
+    parser.add_argument('--coordinations', nargs='*', default=['claims', 'central'],
+                        choices=('found', 'claims', 'central'), help='how the teams share the tokens')
     parser.add_argument('--starts', type=int, default=5, help='start sets per world')
     parser.add_argument('--speed', type=float, default=3.0, help='simulation speed (times real time)')
     parser.add_argument('--seed', type=int, default=0, help="seed of the simulator's noise and of the first start set")
@@ -85,24 +89,27 @@ def main():
             for start_set in range(args.starts):
                 starts = kidnapped_starts(resolve_world(world, worlds_dir()), distances, args.seed + start_set,
                                           max(args.robots))
-                for robots in args.robots:
+                teams = sorted(set((robots, '-' if robots == 1 else coordination)
+                                   for robots in args.robots for coordination in args.coordinations))
+                for robots, coordination in teams:
                     started = time.time()
-                    figures = team_run(world, world_out, os.path.join(world_out, 'starts%d-robots%d' % (
-                        start_set, robots)), starts[:robots], args.speed, args.seed, args.timeout_phase2)
-                    rows.append(row(world, robots, start_set, figures, len(distances.positions),
+                    figures = team_run(world, world_out, os.path.join(world_out, 'starts%d-robots%d-%s' % (
+                        start_set, robots, coordination)), starts[:robots], args.speed, args.seed, args.timeout_phase2,
+                        'claims' if robots == 1 else coordination)
+                    rows.append(row(world, robots, coordination, start_set, figures, len(distances.positions),
                                     time.time() - started))
-                    makespans.setdefault((world, robots), []).append(figures['makespan'])
+                    makespans.setdefault((world, robots, coordination), []).append(figures['makespan'])
                     print(line(rows[-1]), flush=True)
         except (WorldError, MissionError, RecordingError) as error:
             print('%s: %s' % (world, error), flush=True)
-    print('\nteam benchmark (claims), speed %g, seed %d, outputs in %s' % (args.speed, args.seed, args.out))
+    print('\nteam benchmark, speed %g, seed %d, outputs in %s' % (args.speed, args.seed, args.out))
     print(line(COLUMNS))
     for cells in rows:
         print(line(cells))
     print('\nmedian makespan (sim s; a run not done counts as the timeout)')
-    for (world, robots), values in sorted(makespans.items()):
-        print('  %-18s %d robot%s  %.0f' % (world, robots, '' if robots == 1 else 's', statistics.median(
-            args.timeout_phase2 if value is None else value for value in values)))
+    for (world, robots, coordination), values in sorted(makespans.items()):
+        median = statistics.median(args.timeout_phase2 if value is None else value for value in values)
+        print('  %-18s %d robot%s %-8s %.0f' % (world, robots, ' ' if robots == 1 else 's', coordination, median))
 
 
 if __name__ == '__main__':

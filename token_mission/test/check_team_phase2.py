@@ -3,8 +3,8 @@
 
 The simulator's team (~robots, its robots list) stands at its starts. This test copies the
 token file (~tokens) and starts token_inspector's robot_phase2.launch for every robot on
-the copy, so the schedulers share the tokens by claims and each robot's local costmap has
-the others in it. Checks: every robot prints Finished; every token visited exactly once by
+the copy, so the schedulers share the tokens by ~coordination (claims; central with
+team_planner.launch) and each robot's local costmap has the others in it. Checks: every robot prints Finished; every token visited exactly once by
 the team, each with the true robot standing on it; each robot visits some; no contact with
 a wall or another robot; every token found in the shared token file.
 """
@@ -33,16 +33,35 @@ class TeamPhase2(unittest.TestCase):
     def setUp(self):
         self.robots = rospy.get_param("~robots")
         self.names = [robot["name"] for robot in self.robots]
-        self.tokens = rospy.get_param("~tokens")
         self.workdir = tempfile.mkdtemp(prefix="team_phase2_")
-        self.token_copy = os.path.join(self.workdir, "token_positions.json")
-        shutil.copyfile(self.tokens, self.token_copy)
-        launch_file = os.path.join(rospkg.RosPack().get_path("token_inspector"), "launch", "robot_phase2.launch")
+        self.token_files = self.copy_token_files()
+        launch_folder = os.path.join(rospkg.RosPack().get_path("token_inspector"), "launch")
         team = "[%s]" % ", ".join(self.names)
-        self.launch = roslaunch.parent.ROSLaunchParent(
-            roslaunch.rlutil.get_or_generate_uuid(None, False),
-            [(launch_file, ["robot:=" + name, "token_file:=" + self.token_copy, "team:=" + team,
-                            "shutdown_when_finished:=true"]) for name in self.names])
+        coordination = rospy.get_param("~coordination", "claims")
+        launches = [(os.path.join(launch_folder, "robot_phase2.launch"),
+                     ["robot:=" + name, "token_file:=" + self.token_files[name], "team:=" + team,
+                      "coordination:=" + coordination, "team_claims:=" + self.team_claims(),
+                      "shutdown_when_finished:=true"]) for name in self.names]
+        if coordination == "central":
+            launches.append((os.path.join(launch_folder, "team_planner.launch"),
+                             ["token_file:=" + self.token_files[self.names[0]], "team:=" + team]))
+        self.launch = roslaunch.parent.ROSLaunchParent(roslaunch.rlutil.get_or_generate_uuid(None, False), launches)
+
+    def copy_token_files(self):
+        """{robot: its token file}: one copy of ~tokens for the whole team."""
+        copy = os.path.join(self.workdir, "token_positions.json")
+        shutil.copyfile(rospy.get_param("~tokens"), copy)
+        return dict((name, copy) for name in self.names)
+
+    def true_tokens(self):
+        """The world's tokens: ~map is a map world with its token file ~tokens."""
+        return load_world(rospy.get_param("~map"), tokens_path=rospy.get_param("~tokens")).tokens
+
+    def team_claims(self):
+        return "/team/claims"
+
+    def during(self, now):
+        """Called every half second of the run."""
 
     def tearDown(self):
         self.launch.shutdown()
@@ -63,10 +82,11 @@ class TeamPhase2(unittest.TestCase):
         deadline = rospy.get_time() + TIME_LIMIT
         while rospy.get_time() < deadline and not rospy.is_shutdown() and not all(
                 record.finished is not None for record in records.values()):
+            self.during(rospy.get_time())
             rospy.sleep(0.5)
+        self.records = records
 
-        positions = dict((token.name, token) for token in load_world(rospy.get_param("~map"),
-                                                                     tokens_path=self.tokens).tokens)
+        positions = dict((token.name, token) for token in self.true_tokens())
         visits = dict((name, [token for _, token in record.visited]) for name, record in records.items())
         print("visits %s; bumps %s" % (visits, dict((name, len(b)) for name, b in bumps.items())))
         for name, record in records.items():
@@ -77,7 +97,8 @@ class TeamPhase2(unittest.TestCase):
             self.assertEqual(bumps[name], [], "%s touched a wall or a robot" % name)
         every_visit = sorted(token for tokens in visits.values() for token in tokens)
         self.assertEqual(every_visit, sorted(positions), "each token exactly once")
-        self.assertEqual([t.name for t in read_tokens(self.token_copy) if not t.found], [])
+        for path in set(self.token_files.values()):
+            self.assertEqual([t.name for t in read_tokens(path) if not t.found], [])
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 from std_srvs.srv import Empty
 from token_inspector.msg import TokenClaim
-from token_inspector.srv import GimmeGoal, SkipToken
+from token_inspector.srv import GimmeGoal, SkipToken, TeamGoal, TeamGoalResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
@@ -34,7 +34,7 @@ from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
 from token_inspector.localizer import estimate_from_covariance
 from token_inspector.scan_agreement import ScanAgreement
-from token_inspector.team_claims import TeamClaims, TeamSchedule
+from token_inspector.team_claims import WAIT, TeamClaims, TeamSchedule
 
 NOTHING_FOUND = -1     # GimmeGoal id for "no token" (request) and "all found" (answer)
 SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
@@ -220,13 +220,15 @@ def save_found(path, tokens):
 def team_schedule(scheduler, node):
     """scheduler in a team (team_claims.TeamSchedule) when the private ~team_claims names a
     TokenClaim topic, else None: claims published there and heard from there, the held claim
-    and the visits repeated every ~claim_period s. ~robot (the namespace) names this robot."""
+    and the visits repeated every ~claim_period s, the tokens shared by ~coordination (for
+    central, from the ~team_planner service). ~robot (the namespace) names this robot."""
     topic = rospy.get_param("~team_claims", "")
     if not topic:
         return None
     robot = rospy.get_param("~robot", rospy.get_namespace().strip("/") or rospy.get_name())
     period = rospy.get_param("~claim_period", 1.0)
-    rospy.loginfo("%s: robot %s of a team, sharing the tokens by claims on %s", node, robot,
+    coordination = rospy.get_param("~coordination", "claims")
+    rospy.loginfo("%s: robot %s of a team, sharing the tokens by %s on %s", node, robot, coordination,
                   rospy.resolve_name(topic))
     publisher = rospy.Publisher(topic, TokenClaim, queue_size=50)
 
@@ -236,11 +238,27 @@ def team_schedule(scheduler, node):
         publisher.publish(claim)
     team = TeamSchedule(scheduler, TeamClaims(robot, rospy.get_param("~claim_lapse", 10.0)), say, rospy.get_time,
                         rospy.sleep, settle=rospy.get_param("~claim_settle", 1.0), wait=period,
-                        running=lambda: not rospy.is_shutdown())
+                        running=lambda: not rospy.is_shutdown(), coordination=coordination,
+                        assign=functools.partial(planner_client, rospy.get_param("~team_planner", "/team/next_goal"),
+                                                 robot, node))
     rospy.Subscriber(topic, TokenClaim, lambda claim: team.hear(claim.robot, claim.token, claim.state,
                                                                 claim.header.stamp.to_sec()), queue_size=50)
     rospy.Timer(rospy.Duration(period), lambda _: team.repeat())
     return team
+
+
+def planner_client(service, robot, node, id_found):
+    """The team planner's answer as team_claims.TeamSchedule expects it: a token name, WAIT or None.
+    A planner that does not answer (not started yet, restarting) is waited for."""
+    try:
+        answer = rospy.ServiceProxy(service, TeamGoal)(robot=robot, id_found=id_found)
+    except (rospy.ServiceException, rospy.ROSException) as error:
+        rospy.logwarn_throttle(10.0, "%s: the team planner %s does not answer (%s); asking again"
+                               % (node, rospy.resolve_name(service), error))
+        return WAIT
+    if answer.id == TeamGoalResponse.NONE_LEFT:
+        return None
+    return WAIT if answer.id == TeamGoalResponse.WAIT else answer.id
 
 
 def clear_costmaps():

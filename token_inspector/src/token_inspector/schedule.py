@@ -112,6 +112,15 @@ class Scheduler(object):
         raise ScheduleError("unknown token id %d (known: %s)"
                             % (name, ", ".join(str(n) for n in sorted(t.name for t in self.tokens))))
 
+    def token(self, name):
+        """The token called name; ScheduleError for an unknown name."""
+        return self.tokens[self._position(name)]
+
+    def costs_between(self, tokens):
+        """Path lengths between the given valid tokens, a matrix in their order."""
+        columns = [self._index[token.name] for token in tokens]
+        return self._costs[np.ix_(columns, columns)]
+
     def skip(self, name):
         """Token name could not be reached; True when that gives it up. ScheduleError for an unknown name."""
         self._position(name)
@@ -154,8 +163,7 @@ class Scheduler(object):
                                 % (", ".join(str(t.name) for t in remaining), robot_xy[0], robot_xy[1]))
         tokens = [remaining[i] for i in reachable]
         start = start[reachable]
-        columns = [self._index[token.name] for token in tokens]
-        costs = self._costs[np.ix_(columns, columns)]
+        costs = self.costs_between(tokens)
         if self.strategy == "nearest":
             order = tour.nearest_neighbour(start, costs)
         else:

@@ -1,15 +1,22 @@
-"""Several robots on one token file: the seed's coordination option 2, claims.
+"""Several robots on one token file: the seed's three ways of sharing it.
 
-Each robot's scheduler says which token it approaches and which it has
-visited (token_inspector/TokenClaim on /team/claims) and repeats its current
-claim while it holds it. A robot never targets a token another robot
-approaches; a claim lapses when its robot has not been heard for ``lapse``
-seconds, so a stopped robot's token is taken over. Two robots that claim the
-same token at once both see both claims: the earlier claim keeps it, and of
-two made at the same time the robot whose name sorts first; the other
-chooses again after ``settle`` seconds, the time the claims take to cross.
-A visit never lapses. When every token left is another robot's, the
-scheduler waits: that robot may stop, and then the token is this one's.
+Each robot's scheduler says which token it has visited (token_inspector/
+TokenClaim on /team/claims) and, but in ``found``, which token it approaches,
+and repeats these while it holds them; a visit counts as found for every
+robot. The COORDINATIONS:
+
+- ``found`` (the seed's option 1): each robot plans its own tour and only
+  drops the tokens the others have visited;
+- ``claims`` (option 2): a robot never targets a token another robot
+  approaches. A claim lapses when its robot has not been heard for ``lapse``
+  seconds, so a stopped robot's token is taken over. Two robots that claim the
+  same token at once both see both claims: the earlier claim keeps it, and of
+  two made at the same time the robot whose name sorts first; the other
+  chooses again after ``settle`` seconds, the time the claims take to cross.
+  When every token left is another robot's, the scheduler waits: that robot
+  may stop, and then the token is this one's;
+- ``central`` (option 3): the team's planner (central_planner) gives each
+  robot its next token; the robot waits while the planner has none for it.
 """
 
 import threading
@@ -17,6 +24,8 @@ import threading
 from token_inspector.schedule import NOTHING_FOUND, ScheduleError
 
 APPROACHING, VISITED, RELEASED = 0, 1, 2    # TokenClaim's states
+COORDINATIONS = ("found", "claims", "central")
+WAIT = "wait"       # the central planner's answer when it has no token for a robot now
 
 
 class TeamClaims(object):
@@ -51,6 +60,10 @@ class TeamClaims(object):
         """Tokens another robot heard from within ``lapse`` approaches."""
         return set(token for _, token, _ in self._live_claims(now))
 
+    def held(self, now):
+        """{robot: the token it approaches} of the robots heard from within ``lapse``."""
+        return dict((robot, token) for robot, token, _ in self._live_claims(now))
+
     def outranked(self, token, since, now):
         """True when a live claim of another robot on token goes before this robot's, made at since."""
         return any(other == token and (other_since, robot) < (since, self.me)
@@ -58,18 +71,25 @@ class TeamClaims(object):
 
 
 class TeamSchedule(object):
-    """A robot's schedule.Scheduler that leaves the tokens its team mates hold.
+    """A robot's schedule.Scheduler in a team sharing the tokens by coordination.
 
     claims: TeamClaims; say(token, state, since) publishes this robot's
     claim (it must not call back into this object: a topic, a queue);
     clock() and sleep(s) are the node's time; settle, wait: s to listen
-    after a claim, s between looks while every token left is someone
-    else's; running() False ends a wait (shutdown). The methods may be
-    called from several threads: they take one lock, which next_goal lets
-    go of while it listens or waits.
+    after a claim, s between looks while there is no token for this robot;
+    running() False ends a wait (shutdown); assign(id_found), for
+    ``central``: the planner's next token for this robot (a name, WAIT, or
+    None when the team is done). The methods may be called from several
+    threads: they take one lock, which next_goal lets go of while it
+    listens or waits.
     """
 
-    def __init__(self, scheduler, claims, say, clock, sleep, settle=1.0, wait=1.0, running=lambda: True):
+    def __init__(self, scheduler, claims, say, clock, sleep, settle=1.0, wait=1.0, running=lambda: True,
+                 coordination="claims", assign=None):
+        if coordination not in COORDINATIONS:
+            raise ValueError("unknown coordination %r (use one of %s)" % (coordination, ", ".join(COORDINATIONS)))
+        if coordination == "central" and assign is None:
+            raise ValueError("the central coordination needs the planner (assign)")
         self.scheduler = scheduler
         self.claims = claims
         self.say = say
@@ -77,6 +97,9 @@ class TeamSchedule(object):
         self.settle = float(settle)
         self.wait = float(wait)
         self.running = running
+        self.assign = assign
+        self._choose = {"found": self._own_choice, "claims": self._claimed_choice,
+                        "central": self._assigned}[coordination]
         self.claim = None           # (token, since) this robot holds
         self.visits = []            # the tokens this robot visited
         self._sleep = sleep
@@ -104,25 +127,44 @@ class TeamSchedule(object):
                 self.say(id_found, VISITED, self.clock())
                 self.claim = None
             self._release()
-            passed_over = set()
-            while self.running():
-                if not self.scheduler.remaining():
-                    return None
-                order = self.scheduler.plan(robot_xy(), leave=self.claims.taken(self.clock()) | passed_over)
-                if not order:
-                    passed_over.clear()     # held ones may have lapsed or been visited meanwhile
-                    self._pause(self.wait)
-                    continue
-                goal = order[0]
-                since = self.clock()
-                self.claim = (goal.name, since)
-                self.say(goal.name, APPROACHING, since)
-                self._pause(self.settle)
-                if not self.claims.outranked(goal.name, since, self.clock()):
-                    return goal
-                self._release()
-                passed_over.add(goal.name)
-            return None
+            return self._choose(robot_xy, id_found)
+
+    def _own_choice(self, robot_xy, id_found):
+        order = self.scheduler.plan(robot_xy())
+        return order[0] if order else None
+
+    def _claimed_choice(self, robot_xy, id_found):
+        passed_over = set()
+        while self.running():
+            if not self.scheduler.remaining():
+                return None
+            order = self.scheduler.plan(robot_xy(), leave=self.claims.taken(self.clock()) | passed_over)
+            if not order:
+                passed_over.clear()     # held ones may have lapsed or been visited meanwhile
+                self._pause(self.wait)
+                continue
+            goal = order[0]
+            self._hold(goal.name)
+            self._pause(self.settle)
+            if not self.claims.outranked(goal.name, self.claim[1], self.clock()):
+                return goal
+            self._release()
+            passed_over.add(goal.name)
+        return None
+
+    def _assigned(self, robot_xy, id_found):
+        while self.running():
+            name = self.assign(id_found)
+            id_found = NOTHING_FOUND    # told once
+            if name is None:
+                return None
+            if name == WAIT:
+                self._pause(self.wait)
+                continue
+            goal = self.scheduler.token(name)
+            self._hold(name)
+            return goal
+        return None
 
     def release(self):
         """Give up the token held (the robot could not reach it)."""
@@ -137,6 +179,10 @@ class TeamSchedule(object):
                 self.say(token, VISITED, self.clock())
             if self.claim is not None:
                 self.say(self.claim[0], APPROACHING, self.claim[1])
+
+    def _hold(self, name):
+        self.claim = (name, self.clock())
+        self.say(name, APPROACHING, self.claim[1])
 
     def _release(self):
         if self.claim is not None:

@@ -35,19 +35,15 @@ def tour_length(order, start_costs, costs):
     return float(start_costs[order[0]] + legs)
 
 
-def held_karp(start_costs, costs):
-    """Optimal visiting order (list of token indices) by Held–Karp.
+def _held_karp_table(start_costs, costs):
+    """best[mask, k]: the length of the shortest path that starts at the robot,
+    visits exactly the tokens in the bit set mask and ends at token k; came_from[mask, k]
+    the token before k on it (-1 for the first).
 
-    best[mask, k] is the length of the shortest path that starts at the
-    robot, visits exactly the tokens in the bit set mask and ends at token k.
     Masks with the same number of tokens only depend on masks with one token
     less, so each such layer is one vectorised step over all its masks.
     """
-    start_costs = np.asarray(start_costs, dtype=float)
-    costs = np.asarray(costs, dtype=float)
     n = len(start_costs)
-    if n == 0:
-        return []
     masks = np.arange(1 << n)
     bits = (masks[:, None] >> np.arange(n)[None, :]) & 1
     sizes = bits.sum(axis=1)
@@ -63,6 +59,17 @@ def held_karp(start_costs, costs):
             candidates = best[before] + costs[:, k][None, :]
             came_from[ending, k] = np.argmin(candidates, axis=1)
             best[ending, k] = candidates[np.arange(len(ending)), came_from[ending, k]]
+    return best, came_from
+
+
+def held_karp(start_costs, costs):
+    """Optimal visiting order (list of token indices) by Held–Karp."""
+    start_costs = np.asarray(start_costs, dtype=float)
+    costs = np.asarray(costs, dtype=float)
+    n = len(start_costs)
+    if n == 0:
+        return []
+    best, came_from = _held_karp_table(start_costs, costs)
     mask = (1 << n) - 1
     last = int(np.argmin(best[mask]))
     order = []
@@ -70,6 +77,18 @@ def held_karp(start_costs, costs):
         order.append(last)
         mask, last = mask ^ (1 << last), int(came_from[mask, last])
     return order[::-1]
+
+
+def subset_tour_lengths(start_costs, costs):
+    """lengths[mask]: the shortest tour's length over exactly the tokens in the bit set mask
+    (0 for none, inf when one of them cannot be reached). 2^n entries: at most EXACT_LIMIT tokens."""
+    start_costs = np.asarray(start_costs, dtype=float)
+    n = len(start_costs)
+    if n == 0:
+        return np.zeros(1)
+    lengths = _held_karp_table(start_costs, np.asarray(costs, dtype=float))[0].min(axis=1)
+    lengths[0] = 0.0
+    return lengths
 
 
 def nearest_neighbour(start_costs, costs):

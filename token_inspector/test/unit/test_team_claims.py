@@ -6,7 +6,7 @@ import time
 
 from map_files.token_file import Token
 from token_inspector.schedule import Scheduler
-from token_inspector.team_claims import APPROACHING, RELEASED, VISITED, TeamClaims, TeamSchedule
+from token_inspector.team_claims import APPROACHING, RELEASED, VISITED, WAIT, TeamClaims, TeamSchedule
 
 LAPSE = 10.0
 
@@ -23,13 +23,14 @@ def straight(tokens):
 class Team(object):
     """Robots on one fake clock whose claims reach the others at once."""
 
-    def __init__(self, names, tokens=line_tokens):
+    def __init__(self, names, tokens=line_tokens, coordination="claims", assign=None):
         self.time = 0.0
         self.said = []
         self.muted = set()
         self.in_flight = []     # claims of robots outside the team that arrive at the next sleep
         self.schedules = dict((name, TeamSchedule(Scheduler(tokens(), straight(tokens())), TeamClaims(name, LAPSE),
-                                                  self.sayer(name), self.clock, self.sleep)) for name in names)
+                                                  self.sayer(name), self.clock, self.sleep,
+                                                  coordination=coordination, assign=assign)) for name in names)
 
     def clock(self):
         return self.time
@@ -129,3 +130,28 @@ def test_the_heartbeat_keeps_a_claim_and_tells_visits_again():
         # The visit counts as found there: 1 is not left for the others.
         assert [t.name for t in team.schedules[late].scheduler.remaining()] == [2, 3, 4, 5, 6]
     assert ('tb3_0', 1, VISITED) in team.said
+
+
+def test_found_leaves_only_the_visited_tokens_and_claims_nothing():
+    team = Team(['tb3_0', 'tb3_1'], coordination="found")
+    assert team.schedules['tb3_0'].next_goal(lambda: (0.0, 0.0), -1).name == 1
+    assert team.schedules['tb3_1'].next_goal(lambda: (0.0, 0.0), -1).name == 1     # both chase it
+    assert team.schedules['tb3_0'].next_goal(lambda: (1.0, 0.0), 1).name == 2
+    assert team.schedules['tb3_1'].next_goal(lambda: (0.5, 0.0), -1).name == 2     # 1 is gone for it too
+    assert team.said == [('tb3_0', 1, VISITED)] and team.time == 0.0
+
+
+def test_central_takes_the_planners_token_and_waits_while_it_has_none():
+    answers = [WAIT, WAIT, 4, None]
+    asked = []
+
+    def assign(id_found):
+        asked.append(id_found)
+        return answers.pop(0)
+    team = Team(['tb3_0'], coordination="central", assign=assign)
+    schedule = team.schedules['tb3_0']
+    assert schedule.next_goal(lambda: (0.0, 0.0), 3).name == 4
+    assert asked == [3, -1, -1]             # the visit is told once
+    assert team.time == 2 * schedule.wait
+    assert team.said == [('tb3_0', 3, VISITED), ('tb3_0', 4, APPROACHING)] and schedule.claim[0] == 4
+    assert schedule.next_goal(lambda: (4.0, 0.0), 4) is None

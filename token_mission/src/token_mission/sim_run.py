@@ -222,9 +222,11 @@ def team_names(count):
     return ['tb3_%d' % index for index in range(count)]
 
 
-def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0, progress=None, faults=()):
+def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0, progress=None, faults=(),
+                    coordination='claims'):
     """Phase 2 of a team (launch/sim_team_phase2.launch), robot i named tb3_i standing at starts[i]
-    (x, y, yaw in the world), on phase 1's map and tokens in output_dir; a RunResult.
+    (x, y, yaw in the world), on phase 1's map and tokens in output_dir, sharing the tokens by
+    coordination (found, claims or central); a RunResult.
 
     The robots share one copy of the token file; each robot is recorded as run phase2/tb3_i. The
     launch is stopped once every robot's inspector is done.
@@ -240,7 +242,7 @@ def run_team_phase2(world, output_dir, starts, speed=3.0, timeout=1800.0, seed=0
                      {'world': world, 'map_file': os.path.join(output_dir, MAP_FILE),
                       'token_file': phase2_token_file(output_dir), 'robots': yaml_argument(robots),
                       'seed': '%d' % seed, 'phase_topics': '[/inspector/phase]', 'tour_topic': '/inspector/tokens',
-                      'faults': yaml_argument(faults)},
+                      'faults': yaml_argument(faults), 'coordination': coordination},
                      output_dir, speed, timeout, progress, done=all_done, environment=[('ROSCONSOLE_FORMAT', TEAM_LOG)])
 
 
@@ -268,13 +270,14 @@ def kidnapped_starts(world, distances, seed, count=1):
 
 
 def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(3600.0, 1800.0),
-                echo=print, progress=progress_lines, debug=False, robots=1):
+                echo=print, progress=progress_lines, debug=False, robots=1, coordination='claims'):
     """Phase 1, a kidnapped phase 2 and the report in output_dir; the report dict.
 
     timeout: sim seconds for phase 1 and for phase 2; echo: where the
     mission's own lines go; progress: filter of the phases' output lines;
     debug: phase 1 logs its active behaviour (in phase1.log); robots: phase 2's
-    team size (1: the robot alone, sim_phase2.launch; 2 to 4: sim_team_phase2.launch).
+    team size (1: the robot alone, sim_phase2.launch; 2 to 4: sim_team_phase2.launch, sharing the
+    tokens by coordination).
     """
     world = resolve_world(world_name, worlds_dir())
     echo('[mission] world %s: %d tokens, output in %s' % (world_name, len(world.tokens), output_dir))
@@ -289,7 +292,8 @@ def run_mission(world_name, output_dir, seed=0, speed=4.0, rviz=False, timeout=(
         echo('[mission] phase 2: %s kidnapped to (%.2f, %.2f, %.2f)' % ((name,) + tuple(start)))
     echo('[mission] phase 2: localize, then visit %d tokens' % len(distances.positions))
     if robots > 1:
-        result = run_team_phase2(world_name, output_dir, starts, speed, timeout[1], seed, progress)
+        result = run_team_phase2(world_name, output_dir, starts, speed, timeout[1], seed, progress,
+                                 coordination=coordination)
     else:
         result = run_phase2(world_name, output_dir, starts[0], speed, timeout[1], seed, rviz, progress)
     echo('[mission] phase 2 %s after %.0f s wall; log %s' % (

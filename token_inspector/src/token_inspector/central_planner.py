@@ -1,0 +1,95 @@
+"""The team's central planner, the seed's coordination option 3, without ROS.
+
+One planner for the whole team answers each robot's request for its next
+token (``next_goal``) from routes for all robots (team_plan.plan_routes)
+planned at that moment from real path lengths, each robot's own planner's
+from its pose. Every request replans, so a visit, a failure or a lost robot
+changes the routes from the next request on; a robot keeps the goal it
+drives to. The robots that count are the ones heard from (a request, a
+claim) within ``lapse`` seconds: a silent robot's goal goes to the others.
+The planner hears the team's claims (team_claims) to learn visits, goals
+and failures: a robot that released a token is not sent there again.
+"""
+import math
+import threading
+
+from token_inspector import team_plan
+from token_inspector.schedule import NOTHING_FOUND, ScheduleError
+from token_inspector.team_claims import RELEASED, VISITED, WAIT
+
+
+class CentralPlanner(object):
+    """scheduler: schedule.Scheduler over the team's tokens (their path lengths between
+    each other and found flags; the robots' schedulers write the token file). claims:
+    team_claims.TeamClaims of no robot. pose(robot): its (x, y) on the map or None.
+    path_length(robot, x, y, name): length from (x, y) to token name by that robot's
+    planner (ValueError when there is none). clock(): the node's time."""
+
+    def __init__(self, scheduler, claims, pose, path_length, clock):
+        self.scheduler = scheduler
+        self.claims = claims
+        self.pose = pose
+        self.path_length = path_length
+        self.clock = clock
+        self.routes = {}            # robot -> the token names of its route in the latest plan
+        self._goals = {}            # robot -> the token it was given and has not reported on
+        self._failed = set()        # (robot, token) it released
+        self._seen = {}             # robot -> when it was last heard from
+        self._lock = threading.Lock()
+
+    def hear(self, robot, token, state, since):
+        """One claim of the team's."""
+        with self._lock:
+            now = self.clock()
+            self._seen[robot] = now
+            self.claims.hear(robot, token, state, since, now)
+            if state == VISITED:
+                try:
+                    self.scheduler.mark_found(token)
+                except ScheduleError:
+                    pass    # not a token of the team's file
+            if state == RELEASED:
+                self._failed.add((robot, token))
+            if state in (VISITED, RELEASED) and self._goals.get(robot) == token:
+                del self._goals[robot]
+
+    def next_goal(self, robot, id_found):
+        """The name of robot's next token, WAIT while the others' routes hold every token left,
+        None when no token is left that a robot can reach. id_found: the token it has just
+        visited (NOTHING_FOUND: none); ScheduleError for an unknown one."""
+        with self._lock:
+            now = self.clock()
+            if self.pose(robot) is None:
+                raise ScheduleError("no pose of %s yet" % robot)
+            if id_found != NOTHING_FOUND:
+                self.scheduler.mark_found(id_found)
+                self.claims.hear(robot, id_found, VISITED, now, now)
+            self._seen[robot] = now
+            self._goals.pop(robot, None)
+            remaining = self.scheduler.remaining()
+            if not remaining:
+                return None
+            team = [robot] + sorted(other for other, seen in self._seen.items()
+                                    if other != robot and now - seen <= self.claims.lapse
+                                    and self.pose(other) is not None)
+            index = dict((token.name, k) for k, token in enumerate(remaining))
+            held = self.claims.held(now)
+            fixed = [None] + [index.get(self._goals.get(other, held.get(other))) for other in team[1:]]
+            start = [[self._length(member, token) for token in remaining] for member in team]
+            routes = team_plan.plan_routes(start, self.scheduler.costs_between(remaining), fixed)
+            self.routes = dict((member, [remaining[k].name for k in route]) for member, route in zip(team, routes))
+            if routes[0]:
+                self._goals[robot] = remaining[routes[0][0]].name
+                return self._goals[robot]
+            if any(k is not None for k in fixed) or len(team_plan.unassignable(start, fixed)) < len(remaining):
+                return WAIT
+            return None
+
+    def _length(self, robot, token):
+        if (robot, token.name) in self._failed:
+            return math.inf
+        position = self.pose(robot)
+        try:
+            return self.path_length(robot, position[0], position[1], token.name)
+        except ValueError:
+            return math.inf
