@@ -47,6 +47,8 @@
     </include>
     <param name="inspector/base_frame" value="$(arg robot)/base_footprint"/>
     <param name="inspector/drive_scan" value="scan_with_teammates"/>
+    <!-- Two touring robots that meet head-on where neither can pass: one gives way (give_way). -->
+    <rosparam param="inspector/team" subst_value="true">$(arg team)</rosparam>
     <!-- Two robots that have not localized meet blind: the third back-off at one place turns round. -->
     <param name="inspector/unstick/turn_round_after" value="2"/>
   </group>

@@ -100,6 +100,20 @@ pixy_signature: 1             # colour signature the token was trained as
 # localization and the visit checks always judge the scan itself.
 drive_scan: ""
 
+# A team robot's (robot_phase2.launch sets team: the team's names): two touring robots that meet
+# where neither can pass give way by one rule (token_inspector.give_way), judged on each team
+# mate's pose_tf, inspector/phase and move_base plan on plan_topic (under /NAME/ for a mate).
+# Robots meet within meet_distance (m); a robot stands in another's way within clearance (m) of
+# the first horizon (m) of its plan; the one that gives way drives to the nearest refuge
+# clearance off the other's plan and stands there at most max_wait (s).
+team: []
+plan_topic: move_base/GlobalPlanner/plan
+give_way:
+  meet_distance: 1.0
+  clearance: 0.3
+  horizon: 2.0
+  max_wait: 30.0
+
 # Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
 # for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
 # stopped), and drives on when they are back; camera and Pixy silences are only reported.

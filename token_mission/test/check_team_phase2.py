@@ -88,7 +88,10 @@ class TeamPhase2(unittest.TestCase):
 
         positions = dict((token.name, token) for token in self.true_tokens())
         visits = dict((name, [token for _, token in record.visited]) for name, record in records.items())
-        print("visits %s; bumps %s" % (visits, dict((name, len(b)) for name, b in bumps.items())))
+        print("visits %s; bumps %s; last true poses %s" % (
+            visits, dict((name, len(b)) for name, b in bumps.items()),
+            dict((name, tuple(round(v, 2) for v in record.truth[-1][1])) for name, record in records.items()
+                 if record.truth)))
         for name, record in records.items():
             self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
             self.assertTrue(visits[name], "%s visited no token" % name)

@@ -11,6 +11,8 @@ returns the orders the node carries out, in order:
   ``restart``;
 - while the robot is blind (an input it drives on is missing): ``(END_GOAL,)``
   once and a standstill; move_base gets the goal again when it sees again;
+- while it gives way to a team mate (give_way): move_base drives it to the
+  refuge, where it stands; then on to the token, its failures as they were;
 - ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action;
 - ``(COMMAND, linear, angular)``: cmd_vel from the wall follower;
 - ``(INFO, text)``, ``(WARN, text)``, ``(DEBUG, text)``: log lines (the first
@@ -18,6 +20,7 @@ returns the orders the node carries out, in order:
 """
 
 from token_inspector import runners
+from token_inspector.give_way import GO_ON
 
 VISITED, UNREACHED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, INFO, WARN, DEBUG = (
     "visited", "unreached", "relocalize", "send_goal", "end_goal", "command", "info", "warn", "debug")
@@ -63,6 +66,8 @@ class TokenApproach(object):
         self.backup = False     # the wall follower drives from now on
         self.last = None        # the runner's previous decision
         self.blind = False      # standing still until the inputs are back
+        self.giving_way = None  # (backup, failures) as they were before giving way
+        self.at_refuge = False
 
     def start(self, name, goal, free_space, now):
         """Token name at goal (x, y) from time now (s); free_space as approach_target takes it."""
@@ -75,20 +80,22 @@ class TokenApproach(object):
         """Begin again with move_base (after localizing again)."""
         self.move_base_runner.start(self.target)
         self.backup, self.last = False, None
+        self.giving_way, self.at_refuge = None, False
 
-    def step(self, now, on_token, lost, percepts, blind=False):
+    def step(self, now, on_token, lost, percepts, blind=False, way=None):
         """The orders of this control step.
 
         on_token(): (how, stamp) when the robot stands on the token, else
         None; asked after the runner's step, so that a REACHED from feedback
         finds that feedback's pose already stored. lost: the lost check's
         verdict. percepts(): the wall follower's Percepts. blind: an input
-        the robot drives on is missing.
+        the robot drives on is missing. way(now): give_way.GiveWay's (answer,
+        refuge, team mate) or None; way None for a robot alone.
         """
         notes, self.notes = self.notes, []
-        return notes + self._step(now, on_token, lost, percepts, blind)
+        return notes + self._step(now, on_token, lost, percepts, blind, way)
 
-    def _step(self, now, on_token, lost, percepts, blind):
+    def _step(self, now, on_token, lost, percepts, blind, way):
         if blind or self.blind:
             orders = [] if self.blind else [(END_GOAL,)]
             self.blind = blind
@@ -106,6 +113,9 @@ class TokenApproach(object):
             return [(END_GOAL,), (RELOCALIZE,)]
         if 0.0 < self.give_up_time < now - self.started:
             return [(END_GOAL,), (UNREACHED,)]
+        way = None if way is None else way(now)
+        if way is not None and (way[0] != GO_ON or self.giving_way is not None):
+            return self._give_way(action, *way)
         if self.backup:
             return self._wall_step(percepts())
         orders = [] if action == self.last else [(DEBUG, "token %d: %s" % (self.name, action))]
@@ -128,6 +138,32 @@ class TokenApproach(object):
             self.wall_runner.start(self.goal)
             self.backup = True
         self.last = action
+        return orders
+
+    def _give_way(self, action, answer, refuge, mate):
+        runner = self.move_base_runner
+        if answer == GO_ON:
+            backup, runner.failures = self.giving_way
+            self.restart()
+            self.backup = backup
+            if backup:
+                self.wall_runner.start(self.goal)
+            return [(END_GOAL,), (INFO, "token %d: the team mate has passed; on to the token" % self.name)]
+        orders = []
+        if self.giving_way is None:
+            self.giving_way = (self.backup, runner.failures)
+            orders += [(END_GOAL,), (INFO, "token %d: giving way to %s, %s" % (
+                self.name, mate, "standing" if refuge is None else "at (%.2f, %.2f)" % refuge))]
+            if refuge is not None:
+                runner.start(refuge)
+                action = runners.SEND_GOAL
+        if refuge is None or self.at_refuge:
+            return orders + [(COMMAND, 0.0, 0.0)]
+        if action == runners.SEND_GOAL:
+            return orders + [(SEND_GOAL, refuge)]
+        if action != runners.WAIT:      # there, or move_base cannot get there: stand
+            self.at_refuge = True
+            orders += [(END_GOAL,), (COMMAND, 0.0, 0.0)]
         return orders
 
     def _wall_step(self, percepts):

@@ -5,6 +5,7 @@ package; what it says to other nodes goes through here, so that the node
 reads as the mission's steps.
 """
 import functools
+import logging
 import re
 
 import actionlib
@@ -14,7 +15,7 @@ from actionlib_msgs.msg import GoalStatus
 from current_pos.msg import PoseTF
 from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
 from move_base_msgs.msg import MoveBaseAction
-from nav_msgs.msg import OccupancyGrid
+from nav_msgs.msg import OccupancyGrid, Path
 from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
@@ -25,19 +26,24 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
 from map_files.token_file import write_tokens
-from token_detector.move_base_goals import move_base_goal
+from token_detector.move_base_goals import ActionlibSendRaceFilter, move_base_goal
 from token_detector.input_watch import RobotInputs
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import blocks_of
 from token_detector.ros_io import standing_blind
 from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
+from token_inspector.give_way import GiveWay, Mate, refuge
 from token_inspector.localizer import estimate_from_covariance
 from token_inspector.scan_agreement import ScanAgreement
 from token_inspector.team_claims import WAIT, TeamClaims, TeamSchedule
+from token_inspector.teammates import PLACED, robot_names
 
 NOTHING_FOUND = -1     # GimmeGoal id for "no token" (request) and "all found" (answer)
 SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
+# s a move_base plan counts after it came: move_base plans at 5 Hz while it drives, and not in its
+# recoveries; a robot that seemed to have none would give way to one it blocks.
+PLAN_AGE = 3.0
 LOG_PERIOD = 10.0      # s between repeated waiting messages
 CLEAR_WAIT = 5.0       # s to wait for move_base's clear_costmaps service
 FAREWELL = 1.0         # s the last messages get to leave before the node exits
@@ -144,6 +150,57 @@ class Senses(object):
                                           self.snap_radius)
         except ValueError as error:
             rospy.logwarn("inspector: map ignored, goals go to move_base as they are: %s", error)
+
+
+class TeamWay(object):
+    """What give_way.GiveWay judges, for a robot of ``~team``: each team mate's ``/NAME/pose_tf``,
+    ``/NAME/inspector/phase`` and move_base plan (``/NAME/`` + ``~plan_topic``), this robot's
+    own plan, its pose and free space from senses. A plan counts for PLAN_AGE after it came.
+    ``way`` is what approach.TokenApproach.step takes."""
+
+    def __init__(self, senses, team, give_way):
+        me = rospy.get_param("~robot", rospy.get_namespace().strip("/"))
+        self.mates = sorted(name for name in robot_names(team) if name != me)
+        self.rule = GiveWay(me, **give_way) if self.mates else None
+        self.senses = senses
+        self.poses, self.phases, self.plans = {}, {}, {}
+        topic = rospy.get_param("~plan_topic", "move_base/GlobalPlanner/plan")
+        rospy.Subscriber(topic, Path, self.on_plan, callback_args=me, queue_size=1)
+        for name in self.mates:
+            rospy.Subscriber("/%s/pose_tf" % name, PoseTF, self.on_pose, callback_args=name, queue_size=1)
+            rospy.Subscriber("/%s/inspector/phase" % name, String, self.on_phase, callback_args=name, queue_size=1)
+            rospy.Subscriber("/%s/%s" % (name, topic), Path, self.on_plan, callback_args=name, queue_size=1)
+
+    def on_pose(self, msg, name):
+        self.poses[name] = (msg.mapPose.x, msg.mapPose.y)
+
+    def on_phase(self, msg, name):
+        self.phases[name] = msg.data
+
+    def on_plan(self, msg, name):
+        self.plans[name] = (rospy.get_time(), [(p.pose.position.x, p.pose.position.y) for p in msg.poses])
+
+    def plan(self, name, now):
+        heard, points = self.plans.get(name, (-PLAN_AGE, []))
+        return points if now - heard <= PLAN_AGE else []
+
+    def way(self, now):
+        """(answer, refuge, team mate) of the rule at time now, None for a robot alone or without a pose."""
+        pose = self.senses.evidence.pose(POSE_TF)
+        if self.rule is None or pose is None:
+            return None
+        mates = [Mate(name, self.poses[name], self.plan(name, now)) for name in self.mates
+                 if name in self.poses and self.phases.get(name) in PLACED]
+        answer = self.rule.step(now, pose[:2], self.plan(self.rule.me, now), mates,
+                                lambda mate: self.refuge(pose, mate))
+        return answer, self.rule.refuge, self.rule.mate
+
+    def refuge(self, pose, mate):
+        space = self.senses.free_space
+        start = None if space is None else space.space.open_point(pose[0], pose[1], space.snap_radius)
+        if start is None:
+            return None
+        return refuge(space.free, space.resolution, space.origin, start, mate, self.rule.clearance)
 
 
 def call_when_available(name, service_class, before_try=lambda: None, **request):
@@ -321,6 +378,7 @@ class MoveBaseClient(object):
         self.evidence = evidence
         self.frame_id = frame_id
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+        logging.getLogger("rosout").addFilter(ActionlibSendRaceFilter())
         self.seq = 0
 
     def wait_for_server(self):

@@ -11,6 +11,8 @@ import numpy as np
 
 from grid_navigation.planar import compose, inverse
 
+PLACED = ("touring", "done")   # the inspector's phases with a localized pose: a team mate counts from then
+
 
 def robot_names(team):
     """The names of a team given as names or as the simulator's robots list ({name: ..., x: ...})."""

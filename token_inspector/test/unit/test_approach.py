@@ -4,6 +4,7 @@ import math
 from token_detector.percepts import Percepts, WallPoint
 from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, INFO, RELOCALIZE, SEND_GOAL, UNREACHED, VISITED,
                                       WARN, TokenApproach, approach_target)
+from token_inspector.give_way import DRIVE, GO_ON, STAND
 from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
 
 GOAL, TARGET = (2.0, 1.0), (2.0, 0.9)
@@ -157,3 +158,37 @@ def test_the_first_step_says_where_the_target_lies():
         notes = [order for order in first + second if order[0] in (INFO, WARN)]
         assert [kind for kind, _ in notes] == ([level] if level else [])
         assert all(text.startswith("token 3 ") for _, text in notes)
+
+
+def test_giving_way_drives_to_the_refuge_stands_there_then_goes_on_with_its_failures_as_they_were():
+    approach = failed(started(recovery_time=0.5))
+    step(approach, 1.1)
+    runner = approach.move_base_runner
+    assert runner.failures == 1
+    refuge = (2.6, 0.8)
+    way = [DRIVE, refuge, "tb3_0"]
+    orders = approach.step(1.2, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))
+    assert kinds(orders) == [END_GOAL, INFO, SEND_GOAL] and orders[-1] == (SEND_GOAL, refuge)
+    assert "giving way to tb3_0" in orders[1][1]
+    runner.sent(1.2)
+    assert kinds(approach.step(1.3, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))) == []
+    runner.on_result(False, 1.4)        # move_base cannot get there either: stand where it is
+    assert kinds(approach.step(1.5, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))) == [
+        END_GOAL, COMMAND]
+    assert approach.step(1.6, lambda: None, False, beside_a_wall, False, lambda now: tuple(way)) == [
+        (COMMAND, 0.0, 0.0)]
+    way[0] = GO_ON
+    assert kinds(approach.step(9.0, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))) == [
+        END_GOAL, INFO]
+    assert runner.failures == 1
+    assert (SEND_GOAL, TARGET) in approach.step(9.1, lambda: None, False, beside_a_wall, False, lambda now: None)
+
+
+def test_standing_in_the_way_without_a_refuge_stops_the_robot_but_a_visit_still_counts():
+    approach = driving(started())
+
+    def way(now):
+        return STAND, None, "tb3_0"
+    assert kinds(approach.step(0.5, lambda: None, False, beside_a_wall, False, way)) == [END_GOAL, INFO, COMMAND]
+    evidence = ("pose_tf", 0.6)
+    assert kinds(approach.step(0.6, lambda: evidence, False, beside_a_wall, False, way)) == [END_GOAL, VISITED]

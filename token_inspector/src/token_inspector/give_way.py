@@ -1,0 +1,130 @@
+"""Two robots of a team that meet where neither can pass the other: the rule both know.
+
+Each touring robot shares its pose (pose_tf) and its move_base plan. A robot
+stands in a team mate's way when it is within ``clearance`` of the first
+``horizon`` m of the mate's plan; two robots meet when they are within
+``meet_distance`` of each other. Of two that meet, a robot gives way when it
+stands in the other's way and the other does not stand in its own (the other
+has somewhere to go that this one blocks), or when each stands in the other's
+way and its name sorts after the other's. Both robots judge the same shared
+poses and plans, so one of them gives way and the other drives on.
+
+Giving way (``GiveWay``): the robot drives to a refuge, the nearest point it
+reaches without passing the other robot that lies ``clearance`` from the
+other's whole plan and from its body (``refuge``), and stands there until the
+other no longer has this robot in its way and is ``meet_distance`` away or
+stands (it has no plan: arrived), or for ``max_wait`` s at most; then it
+carries on to its own goal.
+"""
+import math
+
+import numpy as np
+
+from grid_navigation.geodesic import geodesic_distances
+
+GO_ON, DRIVE, STAND = "go_on", "drive", "stand"     # GiveWay.step's answers
+
+
+def near_path(point, path, clearance):
+    """True when (x, y) point is within clearance of a polyline path (an N x 2 array)."""
+    path = np.asarray(path, dtype=float).reshape(-1, 2)
+    if len(path) == 0:
+        return False
+    if len(path) == 1:
+        return math.hypot(*(np.asarray(point) - path[0])) <= clearance
+    a, b = path[:-1], path[1:]
+    ab = b - a
+    lengths = np.maximum((ab * ab).sum(axis=1), 1e-12)
+    t = np.clip(((np.asarray(point) - a) * ab).sum(axis=1) / lengths, 0.0, 1.0)
+    closest = a + t[:, None] * ab
+    return bool((np.hypot(*(closest - np.asarray(point)).T) <= clearance).any())
+
+
+def path_ahead(path, horizon):
+    """The first horizon m of a polyline path."""
+    path = np.asarray(path, dtype=float).reshape(-1, 2)
+    if len(path) < 2:
+        return path
+    run = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    return path[run <= horizon]
+
+
+class Mate(object):
+    """A team mate as a robot sees it: name, (x, y) on the map, plan (N x 2, empty without a goal)."""
+
+    def __init__(self, name, position, plan):
+        self.name, self.position, self.plan = name, tuple(position), np.asarray(plan, dtype=float).reshape(-1, 2)
+
+
+def yields_to(me, position, plan, mates, meet_distance, clearance, horizon):
+    """The mate robot me gives way to (its name sorts first among several), None to drive on."""
+    ahead = path_ahead(plan, horizon)
+    for mate in sorted(mates, key=lambda mate: mate.name):
+        if math.hypot(mate.position[0] - position[0], mate.position[1] - position[1]) > meet_distance:
+            continue
+        in_its_way = near_path(position, path_ahead(mate.plan, horizon), clearance)
+        in_my_way = near_path(mate.position, ahead, clearance)
+        if in_its_way and (not in_my_way or me > mate.name):
+            return mate
+    return None
+
+
+def refuge(free, resolution, origin, position, mate, clearance):
+    """The nearest point (x, y) on the free grid that position reaches without passing mate and
+    that lies clearance from mate's plan and body; None when there is none.
+
+    free: boolean grid of the cells the robot's centre may occupy, row 0 at the bottom, cell
+    (0, 0)'s corner at origin (x, y) (grid_navigation.geodesic.FreeSpace's); position: a point
+    in a free cell.
+    """
+    rows, cols = np.indices(free.shape)
+    xs = origin[0] + (cols + 0.5) * resolution
+    ys = origin[1] + (rows + 0.5) * resolution
+    body = np.hypot(xs - mate.position[0], ys - mate.position[1]) < clearance
+    distances = geodesic_distances(free & ~body, resolution, origin, position)
+    off_path = ~body
+    for a, b in zip(mate.plan[:-1], mate.plan[1:]) if len(mate.plan) > 1 else []:
+        ab = b - a
+        t = np.clip(((xs - a[0]) * ab[0] + (ys - a[1]) * ab[1]) / max(ab.dot(ab), 1e-12), 0.0, 1.0)
+        off_path &= np.hypot(xs - a[0] - t * ab[0], ys - a[1] - t * ab[1]) >= clearance
+    candidates = np.where(off_path & np.isfinite(distances), distances, np.inf)
+    best = np.unravel_index(np.argmin(candidates), candidates.shape)
+    if not np.isfinite(candidates[best]):
+        return None
+    return (float(xs[best]), float(ys[best]))
+
+
+class GiveWay(object):
+    """One robot's side of the rule, over time.
+
+    step(now, position, plan, mates, find_refuge) answers GO_ON (drive to the goal), DRIVE (to
+    ``self.refuge``) or STAND (at the refuge, or where the robot is when it found none);
+    find_refuge(mate) is refuge() on the robot's map. ``mate`` is the name given way to.
+    """
+
+    def __init__(self, me, meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0):
+        self.me = me
+        self.meet_distance = float(meet_distance)
+        self.clearance = float(clearance)
+        self.horizon = float(horizon)
+        self.max_wait = float(max_wait)
+        self.mate = self.refuge = self.since = None
+
+    def step(self, now, position, plan, mates, find_refuge):
+        if self.mate is None:
+            mate = yields_to(self.me, position, plan, mates, self.meet_distance, self.clearance, self.horizon)
+            if mate is None:
+                return GO_ON
+            self.mate, self.since, self.refuge = mate.name, now, find_refuge(mate)
+            return DRIVE if self.refuge is not None else STAND
+        mate = next((mate for mate in mates if mate.name == self.mate), None)
+        if mate is None or now - self.since >= self.max_wait or self._passed(mate, position):
+            self.mate = self.refuge = self.since = None
+            return GO_ON
+        return DRIVE if self.refuge is not None else STAND
+
+    def _passed(self, mate, position):
+        """The mate no longer has position in its way, and it is far or it stands."""
+        far = math.hypot(mate.position[0] - position[0], mate.position[1] - position[1]) > self.meet_distance
+        return (far or not len(mate.plan)) and not near_path(position, path_ahead(mate.plan, self.horizon),
+                                                             self.clearance)

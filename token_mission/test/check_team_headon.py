@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Rostest: two robots of a team meet head-on in a corridor one robot wide (team_headon.test).
+
+tb3_0 starts in the west room of the world headon and its only token lies in the east room,
+tb3_1 the other way round: each robot has its own token file (~token_files) and no claims,
+and the corridor is the only way. The robot that localizes first stands (the simulator
+stalls its wheels) until the other has localized too, so the two drive into the corridor
+from its two ends. Checks, beyond team_phase2's (each prints Finished, each token visited
+once by the robot on it, no contact with a wall or each other): one robot gave way.
+"""
+import os
+import shutil
+import sys
+
+import rospy
+import rostest
+from rosgraph_msgs.msg import Log
+from std_msgs.msg import String
+
+from check_team_phase2 import TeamPhase2
+from labyrinth_sim.world_loaders import load_world
+from token_inspector.teammates import PLACED
+
+STALL = 1.0     # s of each wheel stall, renewed every half second while the other localizes
+
+
+class TeamHeadOn(TeamPhase2):
+    def copy_token_files(self):
+        copies = {}
+        for name, path in rospy.get_param("~token_files").items():
+            copies[name] = os.path.join(self.workdir, os.path.basename(path))
+            shutil.copyfile(path, copies[name])
+        return copies
+
+    def team_claims(self):
+        return ""
+
+    def true_tokens(self):
+        return load_world(rospy.get_param("~world")).tokens
+
+    def setUp(self):
+        super(TeamHeadOn, self).setUp()
+        self.phases, self.gave_way = {}, []
+        self.faults = dict((name, rospy.Publisher("/sim/%s/fault" % name, String, queue_size=1))
+                           for name in self.names)
+        for name in self.names:
+            rospy.Subscriber("/%s/inspector/phase" % name, String,
+                             lambda msg, name=name: self.phases.__setitem__(name, msg.data))
+        rospy.Subscriber("/rosout", Log, lambda msg: "giving way to" in msg.msg and self.gave_way.append(
+            (msg.name, msg.msg)), queue_size=200)
+
+    def during(self, now):
+        placed = [name for name in self.names if self.phases.get(name) in PLACED]
+        if len(placed) < len(self.names):
+            for name in placed:
+                self.faults[name].publish("{kind: wheel_stall, duration: %g}" % STALL)
+
+    def test_team_phase2(self):
+        super(TeamHeadOn, self).test_team_phase2()
+        print("gave way: %s" % self.gave_way)
+        self.assertTrue(self.gave_way, "neither robot gave way")
+
+
+if __name__ == "__main__":
+    rospy.init_node("check_team_headon")
+    rostest.rosrun("token_mission", "team_headon", TeamHeadOn, sys.argv)
