@@ -5,3 +5,5 @@ map_frame: map
 # 32 mm behind the wheel axle; TurtleBot3's robot_radius 0.105).
 body_radius: 0.105    # m
 body_offset: -0.032   # m
+# A localizing team mate counts once amcl's x and y variances are below this (m^2).
+sure_variance: 0.01
