@@ -20,7 +20,7 @@ returns the orders the node carries out, in order:
 """
 
 from token_inspector import runners
-from token_inspector.give_way import GO_ON
+from token_inspector.give_way import GO_ON, STAND
 
 VISITED, UNREACHED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, INFO, WARN, DEBUG = (
     "visited", "unreached", "relocalize", "send_goal", "end_goal", "command", "info", "warn", "debug")
@@ -172,3 +172,28 @@ class TokenApproach(object):
         if self.wall_runner.unstick.backoffs > backoffs:
             orders.append((WARN, "token %d: the robot was told to move and did not; backing off" % self.name))
         return orders
+
+
+class Standby(object):
+    """Giving way while the robot waits for its next token (the scheduler's answer pending: the
+    team holds every token left). The same rule as on the way (give_way); move_base takes the
+    robot to the refuge, and there is no goal of its own to go back to afterwards.
+
+    step(way) takes give_way.GiveWay's (answer, refuge, team mate) or None and returns orders.
+    """
+
+    def __init__(self):
+        self.refuge = None
+
+    def step(self, way):
+        if way is None or way[0] == GO_ON:
+            if self.refuge is None:
+                return []
+            self.refuge = None
+            return [(END_GOAL,), (INFO, "the team mate has passed")]
+        answer, refuge, mate = way
+        if answer == STAND or refuge == self.refuge:
+            return []       # it stands anyway, or move_base is on it
+        self.refuge = refuge
+        return [(INFO, "waiting for the next token; giving way to %s at (%.2f, %.2f)" % ((mate,) + refuge)),
+                (SEND_GOAL, refuge)]

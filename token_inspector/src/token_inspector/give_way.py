@@ -83,7 +83,8 @@ def refuge(free, resolution, origin, position, mate, clearance):
     body = np.hypot(xs - mate.position[0], ys - mate.position[1]) < clearance
     distances = geodesic_distances(free & ~body, resolution, origin, position)
     off_path = ~body
-    for a, b in zip(mate.plan[:-1], mate.plan[1:]) if len(mate.plan) > 1 else []:
+    plan = _thinned(mate.plan, clearance / 4.0)
+    for a, b in zip(plan[:-1], plan[1:]):
         ab = b - a
         t = np.clip(((xs - a[0]) * ab[0] + (ys - a[1]) * ab[1]) / max(ab.dot(ab), 1e-12), 0.0, 1.0)
         off_path &= np.hypot(xs - a[0] - t * ab[0], ys - a[1] - t * ab[1]) >= clearance
@@ -92,6 +93,18 @@ def refuge(free, resolution, origin, position, mate, clearance):
     if not np.isfinite(candidates[best]):
         return None
     return (float(xs[best]), float(ys[best]))
+
+
+def _thinned(path, spacing):
+    """The points of path (N x 2) at least spacing apart, both ends kept: the same clearance test
+    on a fraction of the segments (a planner's path has a point every cell)."""
+    if len(path) < 3:
+        return path
+    keep = [0]
+    for i in range(1, len(path) - 1):
+        if math.hypot(*(path[i] - path[keep[-1]])) >= spacing:
+            keep.append(i)
+    return path[keep + [len(path) - 1]]
 
 
 class GiveWay(object):

@@ -7,6 +7,7 @@ reads as the mission's steps.
 import functools
 import logging
 import re
+import threading
 
 import actionlib
 import rospy
@@ -31,6 +32,7 @@ from token_detector.input_watch import RobotInputs
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import blocks_of
 from token_detector.ros_io import standing_blind
+from token_inspector import approach
 from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
 from token_inspector.give_way import GiveWay, Mate, refuge
@@ -45,6 +47,7 @@ SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
 # recoveries; a robot that seemed to have none would give way to one it blocks.
 PLAN_AGE = 3.0
 LOG_PERIOD = 10.0      # s between repeated waiting messages
+WAIT_PERIOD = 0.2      # s between looks at the team while the scheduler's answer is pending
 CLEAR_WAIT = 5.0       # s to wait for move_base's clear_costmaps service
 FAREWELL = 1.0         # s the last messages get to leave before the node exits
 VISITED_NAMESPACE = "visited"   # marker namespace of the visited tokens (mission_recorder reads it)
@@ -152,6 +155,16 @@ class Senses(object):
             rospy.logwarn("inspector: map ignored, goals go to move_base as they are: %s", error)
 
 
+def order_handlers(goals, out, relocalize):
+    """How the inspector carries out approach's orders (VISITED and UNREACHED end its drive): goals
+    a MoveBaseClient, out the Outputs, relocalize() localizing again."""
+    def log(write):
+        return lambda text: write("inspector: " + text)
+    return {approach.END_GOAL: goals.cancel, approach.RELOCALIZE: relocalize, approach.SEND_GOAL: goals.send,
+            approach.COMMAND: out.command, approach.INFO: log(rospy.loginfo), approach.WARN: log(rospy.logwarn),
+            approach.DEBUG: log(rospy.logdebug)}
+
+
 class TeamWay(object):
     """What give_way.GiveWay judges, for a robot of ``~team``: each team mate's ``/NAME/pose_tf``,
     ``/NAME/inspector/phase`` and move_base plan (``/NAME/`` + ``~plan_topic``), this robot's
@@ -228,17 +241,38 @@ class Schedule(object):
     is waited for and asked again with the same report: it keeps the found
     flags in its token file, so a restarted one resumes without revisiting.
     before_try as in call_when_available. given_up: the tokens the scheduler
-    gave up, in that order.
+    gave up, in that order. waiting(pending), for a team robot (whose
+    scheduler answers only when a token is free): the call runs aside, and
+    waiting(True) is called every WAIT_PERIOD until the answer came, then
+    waiting(False).
     """
 
-    def __init__(self, before_try):
+    def __init__(self, before_try, waiting=None):
         self.before_try = before_try
+        self.waiting = waiting
         self.given_up = []
         self._report = NOTHING_FOUND
 
+    def _ask(self):
+        call = functools.partial(call_when_available, "give_goals_service", GimmeGoal, self.before_try,
+                                 id_found=self._report)
+        if self.waiting is None:
+            return call()
+        answers = []
+        asking = threading.Thread(target=lambda: answers.append(call()))
+        asking.daemon = True    # a shutdown ends the call with the node
+        asking.start()
+        while asking.is_alive() and not rospy.is_shutdown():
+            self.waiting(True)
+            asking.join(WAIT_PERIOD)
+        self.waiting(False)
+        if not answers:
+            raise rospy.ROSInterruptException("shutdown while waiting for the scheduler")
+        return answers[0]
+
     def __iter__(self):
         while True:
-            answer = call_when_available("give_goals_service", GimmeGoal, self.before_try, id_found=self._report)
+            answer = self._ask()
             if answer.id == NOTHING_FOUND:
                 return
             self._report = answer.id

@@ -3,7 +3,7 @@ import math
 
 from token_detector.percepts import Percepts, WallPoint
 from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, INFO, RELOCALIZE, SEND_GOAL, UNREACHED, VISITED,
-                                      WARN, TokenApproach, approach_target)
+                                      WARN, Standby, TokenApproach, approach_target)
 from token_inspector.give_way import DRIVE, GO_ON, STAND
 from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
 
@@ -192,3 +192,14 @@ def test_standing_in_the_way_without_a_refuge_stops_the_robot_but_a_visit_still_
     assert kinds(approach.step(0.5, lambda: None, False, beside_a_wall, False, way)) == [END_GOAL, INFO, COMMAND]
     evidence = ("pose_tf", 0.6)
     assert kinds(approach.step(0.6, lambda: evidence, False, beside_a_wall, False, way)) == [END_GOAL, VISITED]
+
+
+def test_waiting_for_a_token_a_robot_in_the_way_drives_to_the_refuge_once_and_stands_after():
+    standby = Standby()
+    assert standby.step(None) == [] and standby.step((GO_ON, None, None)) == []
+    orders = standby.step((DRIVE, (1.0, 2.0), "tb3_0"))
+    assert kinds(orders) == [INFO, SEND_GOAL] and orders[1] == (SEND_GOAL, (1.0, 2.0)) and "tb3_0" in orders[0][1]
+    assert standby.step((DRIVE, (1.0, 2.0), "tb3_0")) == []     # move_base is on it
+    assert standby.step((STAND, None, "tb3_0")) == []
+    assert kinds(standby.step((GO_ON, None, None))) == [END_GOAL, INFO]
+    assert standby.step(None) == []
