@@ -8,9 +8,9 @@ Per world, phase 1 once (token_mission.sim_run.run_phase1, into OUT/WORLD/; a fo
 already holds phase 1's map, tokens and recording is reused), then for every start set
 S < --starts, team size N and coordination C a team phase 2 (launch/sim_team_phase2.launch:
 each robot's amcl, move_base, scheduler and inspector, the team mates in each local costmap) in
-OUT/WORLD/startsS-robotsN-C/; a team of one runs once per start set, whatever C. Start set S
-is --seed + S's kidnapped starts (sim_run.kidnapped_starts), robot i at its i-th for every N,
-so the team sizes start alike. A row per run: tokens visited/in the token file, tokens visited
+OUT/WORLD/startsS-robotsN-C/ (a team of one, once per start set whatever C, in
+startsS-robots1/). Start set S is --seed + S's kidnapped starts (sim_run.kidnapped_starts),
+robot i at its i-th for every N, so the team sizes start alike. A row per run: tokens visited/in the token file, tokens visited
 twice, robot-robot contacts, wall bumps, makespan (sim s from the simulator's start,
 localization included, until the last robot was done; '!' when one was not done at the
 timeout), total distance (m) and wall time. A team of one is the team launch
@@ -93,9 +93,9 @@ def main():
                                    for robots in args.robots for coordination in args.coordinations))
                 for robots, coordination in teams:
                     started = time.time()
-                    figures = team_run(world, world_out, os.path.join(world_out, 'starts%d-robots%d-%s' % (
-                        start_set, robots, coordination)), starts[:robots], args.speed, args.seed, args.timeout_phase2,
-                        'claims' if robots == 1 else coordination)
+                    folder = 'starts%d-robots%d%s' % (start_set, robots, '' if robots == 1 else '-' + coordination)
+                    figures = team_run(world, world_out, os.path.join(world_out, folder), starts[:robots], args.speed,
+                                       args.seed, args.timeout_phase2, 'claims' if robots == 1 else coordination)
                     rows.append(row(world, robots, coordination, start_set, figures, len(distances.positions),
                                     time.time() - started))
                     makespans.setdefault((world, robots, coordination), []).append(figures['makespan'])

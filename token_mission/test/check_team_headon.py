@@ -19,6 +19,7 @@ from std_msgs.msg import String
 
 from check_team_phase2 import TeamPhase2
 from labyrinth_sim.world_loaders import load_world
+from map_files.token_file import read_tokens
 from token_inspector.teammates import PLACED
 
 STALL = 1.0     # s of each wheel stall, renewed every half second while the other localizes
@@ -36,7 +37,9 @@ class TeamHeadOn(TeamPhase2):
         return ""
 
     def true_tokens(self):
-        return load_world(rospy.get_param("~world")).tokens
+        """The world's tokens that are in the robots' token files."""
+        names = set(token.name for path in self.token_files.values() for token in read_tokens(path))
+        return [token for token in load_world(rospy.get_param("~world")).tokens if token.name in names]
 
     def setUp(self):
         super(TeamHeadOn, self).setUp()
@@ -49,7 +52,7 @@ class TeamHeadOn(TeamPhase2):
         rospy.Subscriber("/rosout", Log, lambda msg: "giving way to" in msg.msg and self.gave_way.append(
             (msg.name, msg.msg)), queue_size=200)
 
-    def during(self, now):
+    def during(self, now, records):
         placed = [name for name in self.names if self.phases.get(name) in PLACED]
         if len(placed) < len(self.names):
             for name in placed:

@@ -38,14 +38,16 @@ class TeamPhase2(unittest.TestCase):
         launch_folder = os.path.join(rospkg.RosPack().get_path("token_inspector"), "launch")
         team = "[%s]" % ", ".join(self.names)
         coordination = rospy.get_param("~coordination", "claims")
-        launches = [(os.path.join(launch_folder, "robot_phase2.launch"),
-                     ["robot:=" + name, "token_file:=" + self.token_files[name], "team:=" + team,
-                      "coordination:=" + coordination, "team_claims:=" + self.team_claims(),
-                      "shutdown_when_finished:=true"]) for name in self.names]
+        launches = dict((name, [(os.path.join(launch_folder, "robot_phase2.launch"), [
+            "robot:=" + name, "token_file:=" + self.token_files[name], "team:=" + team,
+            "coordination:=" + coordination, "team_claims:=" + self.team_claims(), "shutdown_when_finished:=true"])])
+            for name in self.names)
         if coordination == "central":
-            launches.append((os.path.join(launch_folder, "team_planner.launch"),
-                             ["token_file:=" + self.token_files[self.names[0]], "team:=" + team]))
-        self.launch = roslaunch.parent.ROSLaunchParent(roslaunch.rlutil.get_or_generate_uuid(None, False), launches)
+            launches["team"] = [(os.path.join(launch_folder, "team_planner.launch"),
+                                 ["token_file:=" + self.token_files[self.names[0]], "team:=" + team])]
+        # One launch per robot, so that one robot's nodes can be stopped alone.
+        uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
+        self.launches = dict((name, roslaunch.parent.ROSLaunchParent(uuid, files)) for name, files in launches.items())
 
     def copy_token_files(self):
         """{robot: its token file}: one copy of ~tokens for the whole team."""
@@ -60,11 +62,16 @@ class TeamPhase2(unittest.TestCase):
     def team_claims(self):
         return "/team/claims"
 
-    def during(self, now):
-        """Called every half second of the run."""
+    def during(self, now, records):
+        """Called every half second of the run with each robot's sim_runs.RunRecord."""
+
+    def finishing(self):
+        """The robots that must print Finished."""
+        return self.names
 
     def tearDown(self):
-        self.launch.shutdown()
+        for launch in self.launches.values():
+            launch.shutdown()
         shutil.rmtree(self.workdir, ignore_errors=True)
 
     def test_team_phase2(self):
@@ -78,13 +85,13 @@ class TeamPhase2(unittest.TestCase):
         rospy.Subscriber("/rosout", Log, lambda m: m.name.endswith("/inspector") and m.name.strip("/").split("/")[0]
                          in records and records[m.name.strip("/").split("/")[0]].add_log(
                              m.header.stamp.to_sec(), m.msg), queue_size=200)
-        self.launch.start()
+        for launch in self.launches.values():
+            launch.start()
         deadline = rospy.get_time() + TIME_LIMIT
         while rospy.get_time() < deadline and not rospy.is_shutdown() and not all(
-                record.finished is not None for record in records.values()):
-            self.during(rospy.get_time())
+                records[name].finished is not None for name in self.finishing()):
+            self.during(rospy.get_time(), records)
             rospy.sleep(0.5)
-        self.records = records
 
         positions = dict((token.name, token) for token in self.true_tokens())
         visits = dict((name, [token for _, token in record.visited]) for name, record in records.items())
@@ -93,7 +100,8 @@ class TeamPhase2(unittest.TestCase):
             dict((name, tuple(round(v, 2) for v in record.truth[-1][1])) for name, record in records.items()
                  if record.truth)))
         for name, record in records.items():
-            self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
+            if name in self.finishing():
+                self.assertIsNotNone(record.finished, "%s printed no Finished" % name)
             self.assertTrue(visits[name], "%s visited no token" % name)
             self.assertEqual(record.unstood_tokens(positions), [], "%s reported a token it was not on: %s"
                              % (name, record.describe_visits(positions)))
