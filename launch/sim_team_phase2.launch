@@ -13,6 +13,7 @@
   <arg name="speed" default="3" doc="Simulation speed, multiple of real time (0: as fast as possible)"/>
   <arg name="seed" default="0" doc="Seed of the simulator's noise (robot i's: seed + i)"/>
   <arg name="faults" default="[]" doc="Faults the simulator injects into every robot, a YAML list (see labyrinth_sim simulation.launch)"/>
+  <arg name="sensors" default="[odom, truth, scan, pixy]" doc="Sensors the simulator gives each robot (labyrinth_sim simulation.launch): phase 2 does not look through the Raspberry Pi camera, and rendering it for every robot took most of the CPU"/>
   <arg name="debug" default="false" doc="Show the inspectors' debug messages"/>
   <arg name="shutdown_when_finished" default="true" doc="Each inspector exits once it printed Finished"/>
 
@@ -22,6 +23,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="faults" value="$(arg faults)"/>
     <arg name="robots" value="$(arg robots)"/>
+    <arg name="sensors" value="$(arg sensors)"/>
   </include>
   <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
   <include if="$(eval coordination == 'central')" file="$(find token_inspector)/launch/team_planner.launch">
