@@ -80,7 +80,9 @@ def refuge(free, resolution, origin, position, mate, clearance):
     rows, cols = np.indices(free.shape)
     xs = origin[0] + (cols + 0.5) * resolution
     ys = origin[1] + (rows + 0.5) * resolution
-    body = np.hypot(xs - mate.position[0], ys - mate.position[1]) < clearance
+    # The mate's side only of the disc round it: two robots may stand nearer than clearance.
+    to_mate = np.hypot(xs - mate.position[0], ys - mate.position[1])
+    body = (to_mate < clearance) & (to_mate < np.hypot(xs - position[0], ys - position[1]))
     distances = geodesic_distances(free & ~body, resolution, origin, position)
     off_path = ~body
     plan = _thinned(mate.plan, clearance / 4.0)

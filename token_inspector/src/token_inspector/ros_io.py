@@ -213,7 +213,11 @@ class TeamWay(object):
         start = None if space is None else space.space.open_point(pose[0], pose[1], space.snap_radius)
         if start is None:
             return None
-        return refuge(space.free, space.resolution, space.origin, start, mate, self.rule.clearance)
+        try:
+            return refuge(space.free, space.resolution, space.origin, start, mate, self.rule.clearance)
+        except ValueError as error:     # the robot's cell is not free after all: it stands
+            rospy.logwarn("inspector: no refuge from %s: %s", mate.name, error)
+            return None
 
 
 def call_when_available(name, service_class, before_try=lambda: None, **request):

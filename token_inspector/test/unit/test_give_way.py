@@ -73,3 +73,10 @@ def test_giving_way_lasts_until_the_other_has_passed_or_the_wait_is_over():
     assert rule.step(10.0, (2.0, 0.15), line(2.0, 0.2), [coming], lambda mate: None) == STAND
     assert rule.step(39.9, (2.0, 0.15), line(2.0, 0.2), [coming], lambda mate: None) == STAND
     assert rule.step(40.0, (2.0, 0.15), line(2.0, 0.2), [coming], lambda mate: None) == GO_ON
+
+
+def test_a_refuge_is_found_when_the_two_robots_stand_nearer_than_the_clearance():
+    free = corridor_with_pocket()
+    mate = Mate("tb3_0", (1.85, 0.15), line(1.85, 3.8))
+    x, y = refuge(free, RESOLUTION, (0.0, 0.0), (2.05, 0.15), mate, 0.3)
+    assert 2.5 <= x <= 2.8 and y >= 0.45
