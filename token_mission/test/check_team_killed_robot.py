@@ -2,11 +2,13 @@
 """Rostest: a robot of a team switched off mid-tour has its tokens visited by the others
 (team_killed_robot.test, ~coordination claims or central).
 
-In the world headon (two rooms and a corridor between them, two tokens in each room) tb3_0
-starts in the west room and tb3_1 in the east room, on one token file. ``KILL_DELAY`` s after
-tb3_1's scheduler named its next token following its first visit, once tb3_1 stands in the
-east room off the corridor's mouth, its nodes are stopped for good and it stands there (a
-robot switched off where the others can pass it). Checks, beyond team_phase2's for the
+In the world headon (two rooms and a corridor between them, two tokens in each room, each
+0.85 m or more from the corridor's mouth) tb3_0 starts in the west room and tb3_1 in the east
+room, on one token file. ``KILL_DELAY`` s after tb3_1's scheduler named its next token
+following its first visit, once tb3_1 stands in the east room off the corridor's mouth, its
+nodes are stopped for good and it stands there, on or beside the token it visited (a robot
+switched off where the others can pass it: measured, one killed 0.55 m from the mouth on its
+way kept the other out of the room). Checks, beyond team_phase2's for the
 robots left (each prints Finished): tb3_1 was killed, and every token is visited once by the
 team, the one tb3_1 was driving to by another.
 """
@@ -21,9 +23,9 @@ from check_team_phase2 import TeamPhase2
 from labyrinth_sim.world_loaders import load_world
 
 KILLED = "tb3_1"
-KILL_DELAY = 2.0                # s on the way to its next token
+KILL_DELAY = 0.5                # s on the way to its next token
 EAST_ROOM_X = 4.2               # m: tb3_1 is killed east of this
-MOUTH, MOUTH_CLEARANCE = (4.0, 0.75), 0.5   # and this far from the corridor's east mouth
+MOUTH, MOUTH_CLEARANCE = (4.0, 0.75), 0.7   # and this far from the corridor's east mouth
 
 
 class TeamKilledRobot(TeamPhase2):

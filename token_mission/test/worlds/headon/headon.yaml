@@ -27,5 +27,5 @@ tokens:
   - {name: 1, x: 4.9, y: 0.3}     # team_headon.test: tb3_0's, in the east room
   - {name: 2, x: 0.3, y: 1.2}     # team_headon.test: tb3_1's, in the west room
   - {name: 3, x: 1.2, y: 0.3}
-  - {name: 4, x: 4.4, y: 1.15}
+  - {name: 4, x: 4.75, y: 1.15}
 start: {x: 0.4, y: 0.4, yaw: 0.0}
