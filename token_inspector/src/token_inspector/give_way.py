@@ -25,19 +25,21 @@ from grid_navigation.geodesic import geodesic_distances
 GO_ON, DRIVE, STAND = "go_on", "drive", "stand"     # GiveWay.step's answers
 
 
+def path_distances(xs, ys, path):
+    """Distance of each point (arrays xs, ys) to a polyline path (N x 2; inf when empty)."""
+    path = np.asarray(path, dtype=float).reshape(-1, 2)
+    xs, ys = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
+    nearest = np.full(np.broadcast(xs, ys).shape, np.inf)
+    for a, b in zip(path, path[1:]) if len(path) > 1 else ((p, p) for p in path):
+        ab = b - a
+        t = np.clip(((xs - a[0]) * ab[0] + (ys - a[1]) * ab[1]) / max(ab.dot(ab), 1e-12), 0.0, 1.0)
+        nearest = np.minimum(nearest, np.hypot(xs - a[0] - t * ab[0], ys - a[1] - t * ab[1]))
+    return nearest
+
+
 def near_path(point, path, clearance):
     """True when (x, y) point is within clearance of a polyline path (an N x 2 array)."""
-    path = np.asarray(path, dtype=float).reshape(-1, 2)
-    if len(path) == 0:
-        return False
-    if len(path) == 1:
-        return math.hypot(*(np.asarray(point) - path[0])) <= clearance
-    a, b = path[:-1], path[1:]
-    ab = b - a
-    lengths = np.maximum((ab * ab).sum(axis=1), 1e-12)
-    t = np.clip(((np.asarray(point) - a) * ab).sum(axis=1) / lengths, 0.0, 1.0)
-    closest = a + t[:, None] * ab
-    return bool((np.hypot(*(closest - np.asarray(point)).T) <= clearance).any())
+    return bool(path_distances(point[0], point[1], path) <= clearance)
 
 
 def path_ahead(path, horizon):
@@ -84,12 +86,7 @@ def refuge(free, resolution, origin, position, mate, clearance):
     to_mate = np.hypot(xs - mate.position[0], ys - mate.position[1])
     body = (to_mate < clearance) & (to_mate < np.hypot(xs - position[0], ys - position[1]))
     distances = geodesic_distances(free & ~body, resolution, origin, position)
-    off_path = ~body
-    plan = _thinned(mate.plan, clearance / 4.0)
-    for a, b in zip(plan[:-1], plan[1:]):
-        ab = b - a
-        t = np.clip(((xs - a[0]) * ab[0] + (ys - a[1]) * ab[1]) / max(ab.dot(ab), 1e-12), 0.0, 1.0)
-        off_path &= np.hypot(xs - a[0] - t * ab[0], ys - a[1] - t * ab[1]) >= clearance
+    off_path = ~body & (path_distances(xs, ys, _thinned(mate.plan, clearance / 4.0)) >= clearance)
     candidates = np.where(off_path & np.isfinite(distances), distances, np.inf)
     best = np.unravel_index(np.argmin(candidates), candidates.shape)
     if not np.isfinite(candidates[best]):
