@@ -15,7 +15,7 @@ import threading
 
 from token_inspector import team_plan
 from token_inspector.schedule import NOTHING_FOUND, ScheduleError
-from token_inspector.team_claims import RELEASED, VISITED, WAIT
+from token_inspector.team_claims import RELEASED, VISITED, WAIT, mark_found_by_another
 
 
 class CentralPlanner(object):
@@ -34,20 +34,14 @@ class CentralPlanner(object):
         self.routes = {}            # robot -> the token names of its route in the latest plan
         self._goals = {}            # robot -> the token it was given and has not reported on
         self._failed = set()        # (robot, token) it released
-        self._seen = {}             # robot -> when it was last heard from
         self._lock = threading.Lock()
 
     def hear(self, robot, token, state, since):
         """One claim of the team's."""
         with self._lock:
-            now = self.clock()
-            self._seen[robot] = now
-            self.claims.hear(robot, token, state, since, now)
+            self.claims.hear(robot, token, state, since, self.clock())
             if state == VISITED:
-                try:
-                    self.scheduler.mark_found(token)
-                except ScheduleError:
-                    pass    # not a token of the team's file
+                mark_found_by_another(self.scheduler, token)
             if state == RELEASED:
                 self._failed.add((robot, token))
             if state in (VISITED, RELEASED) and self._goals.get(robot) == token:
@@ -64,14 +58,13 @@ class CentralPlanner(object):
             if id_found != NOTHING_FOUND:
                 self.scheduler.mark_found(id_found)
                 self.claims.hear(robot, id_found, VISITED, now, now)
-            self._seen[robot] = now
+            self.claims.heard_from(robot, now)
             self._goals.pop(robot, None)
             remaining = self.scheduler.remaining()
             if not remaining:
                 return None
-            team = [robot] + sorted(other for other, seen in self._seen.items()
-                                    if other != robot and now - seen <= self.claims.lapse
-                                    and self.pose(other) is not None)
+            team = [robot] + sorted(other for other in self.claims.live(now)
+                                    if other != robot and self.pose(other) is not None)
             index = dict((token.name, k) for k, token in enumerate(remaining))
             held = self.claims.held(now)
             fixed = [None] + [index.get(self._goals.get(other, held.get(other))) for other in team[1:]]

@@ -28,6 +28,14 @@ COORDINATIONS = ("found", "claims", "central")
 WAIT = "wait"       # the central planner's answer when it has no token for a robot now
 
 
+def mark_found_by_another(scheduler, token):
+    """A visit the team heard of: found in scheduler's tokens too, when it has that token."""
+    try:
+        scheduler.mark_found(token)
+    except ScheduleError:
+        pass    # not a token of this file
+
+
 class TeamClaims(object):
     """What the other robots of the team have said (``hear``), as seen by robot ``me``."""
 
@@ -36,13 +44,13 @@ class TeamClaims(object):
         self.lapse = float(lapse)
         self.visited = {}           # token -> the robot that visited it first
         self._approaching = {}      # robot -> (token, time the claim was made)
-        self._heard = {}            # robot -> time its latest claim arrived
+        self._heard = {}            # robot -> time its latest word (a claim, a request) arrived
 
     def hear(self, robot, token, state, since, heard_at):
         """One claim; True when it tells of a visit not known before. A robot's own claims are ignored."""
         if robot == self.me:
             return False
-        self._heard[robot] = heard_at
+        self.heard_from(robot, heard_at)
         if state == APPROACHING:
             self._approaching[robot] = (token, since)
         elif self._approaching.get(robot, (None,))[0] == token:
@@ -51,6 +59,14 @@ class TeamClaims(object):
             self.visited[token] = robot
             return True
         return False
+
+    def heard_from(self, robot, now):
+        """A sign of life from robot at time now."""
+        self._heard[robot] = now
+
+    def live(self, now):
+        """The robots heard from within ``lapse``."""
+        return [robot for robot, heard in self._heard.items() if now - heard <= self.lapse]
 
     def _live_claims(self, now):
         return [(robot, token, since) for robot, (token, since) in self._approaching.items()
@@ -109,10 +125,7 @@ class TeamSchedule(object):
         """A claim from the team (this robot's own ones come back too and are ignored)."""
         with self._lock:
             if self.claims.hear(robot, token, state, since, self.clock()):
-                try:
-                    self.scheduler.mark_found(token)    # visited by another robot: found here too
-                except ScheduleError:
-                    pass    # not a token of this robot's file
+                mark_found_by_another(self.scheduler, token)
 
     def next_goal(self, robot_xy, id_found):
         """Mark id_found visited and return the next token this robot may have, claimed; None
