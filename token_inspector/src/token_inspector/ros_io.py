@@ -165,30 +165,46 @@ def order_handlers(goals, out, relocalize):
             approach.DEBUG: log(rospy.logdebug)}
 
 
-class TeamWay(object):
-    """What give_way.GiveWay judges, for a robot of ``~team``: each team mate's ``/NAME/pose_tf``,
-    ``/NAME/inspector/phase`` and move_base plan (``/NAME/`` + ``~plan_topic``), this robot's
-    own plan, its pose and free space from senses. A plan counts for PLAN_AGE after it came.
-    ``way`` is what approach.TokenApproach.step takes."""
+class Mates(object):
+    """What a robot of ``team`` hears of each other robot NAME: its last map pose (x, y, yaw) from
+    ``/NAME/pose_tf`` and its inspector's phase from ``/NAME/inspector/phase``. A pose stays while
+    its robot is silent: a robot whose nodes stopped still stands there."""
 
-    def __init__(self, senses, team, give_way):
+    def __init__(self, team):
         me = rospy.get_param("~robot", rospy.get_namespace().strip("/"))
-        self.mates = sorted(name for name in robot_names(team) if name != me)
-        self.rule = GiveWay(me, **give_way) if self.mates else None
-        self.senses = senses
-        self.poses, self.phases, self.plans = {}, {}, {}
-        topic = rospy.get_param("~plan_topic", "move_base/GlobalPlanner/plan")
-        rospy.Subscriber(topic, Path, self.on_plan, callback_args=me, queue_size=1)
-        for name in self.mates:
+        self.me = me
+        self.names = sorted(name for name in robot_names(team) if name != me)
+        self.poses, self.phases = {}, {}
+        for name in self.names:
             rospy.Subscriber("/%s/pose_tf" % name, PoseTF, self.on_pose, callback_args=name, queue_size=1)
             rospy.Subscriber("/%s/inspector/phase" % name, String, self.on_phase, callback_args=name, queue_size=1)
-            rospy.Subscriber("/%s/%s" % (name, topic), Path, self.on_plan, callback_args=name, queue_size=1)
 
     def on_pose(self, msg, name):
-        self.poses[name] = (msg.mapPose.x, msg.mapPose.y)
+        self.poses[name] = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
 
     def on_phase(self, msg, name):
         self.phases[name] = msg.data
+
+    def placed(self, name):
+        """Has mate name a pose, and its inspector localized it (teammates.PLACED)?"""
+        return name in self.poses and self.phases.get(name) in PLACED
+
+
+class TeamWay(object):
+    """What give_way.GiveWay judges, for a robot of ``~team``: each team mate's pose and phase
+    (Mates) and move_base plan (``/NAME/`` + ``~plan_topic``), this robot's own plan, its pose
+    and free space from senses. A plan counts for PLAN_AGE after it came.
+    ``way`` is what approach.TokenApproach.step takes."""
+
+    def __init__(self, senses, team, give_way):
+        self.mates = Mates(team)
+        self.rule = GiveWay(self.mates.me, **give_way) if self.mates.names else None
+        self.senses = senses
+        self.plans = {}
+        topic = rospy.get_param("~plan_topic", "move_base/GlobalPlanner/plan")
+        rospy.Subscriber(topic, Path, self.on_plan, callback_args=self.mates.me, queue_size=1)
+        for name in self.mates.names:
+            rospy.Subscriber("/%s/%s" % (name, topic), Path, self.on_plan, callback_args=name, queue_size=1)
 
     def on_plan(self, msg, name):
         self.plans[name] = (rospy.get_time(), [(p.pose.position.x, p.pose.position.y) for p in msg.poses])
@@ -202,8 +218,8 @@ class TeamWay(object):
         pose = self.senses.evidence.pose(POSE_TF)
         if self.rule is None or pose is None:
             return None
-        mates = [Mate(name, self.poses[name], self.plan(name, now)) for name in self.mates
-                 if name in self.poses and self.phases.get(name) in PLACED]
+        mates = [Mate(name, self.mates.poses[name][:2], self.plan(name, now)) for name in self.mates.names
+                 if self.mates.placed(name)]
         answer = self.rule.step(now, pose[:2], self.plan(self.rule.me, now), mates,
                                 lambda mate: self.refuge(pose, mate))
         return answer, self.rule.refuge, self.rule.mate
