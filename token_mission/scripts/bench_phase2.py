@@ -225,13 +225,15 @@ def main():
         return monitor(args)
     rng = np.random.default_rng(args.seed)
     workdir = tempfile.mkdtemp(prefix="bench_phase2_")
-    for folder in (args.logs, args.record):
+    # A recording names its map: kept beside it, not in the workdir removed at the end.
+    maps = os.path.join(os.path.abspath(args.record), "maps") if args.record else workdir
+    for folder in (args.logs, args.record and maps):
         if folder:
             os.makedirs(folder, exist_ok=True)
     try:
         for name in args.worlds:
             world_arg, map_yaml, tokens, world, map_in_world = world_files(
-                name, workdir, None if name.endswith(".yaml") else args.phase1)
+                name, maps, None if name.endswith(".yaml") else args.phase1)
             reachable = sim_runs.reaches_all(sim_runs.map_distances(map_yaml, tokens), map_in_world)
             results = {strategy: [] for strategy in args.strategies}
             for run in range(args.runs):
