@@ -23,9 +23,9 @@ confirm_path: 3.0             # m along the estimates (the lab's smallest island
 # 90 degrees off).
 confirm_turn: 1.5
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
-# s amcl may stay sure while no scan fits the map before global localization again (0: never):
-# a cloud on a look-alike place stays there (phase 1's gmapping map of the lab world: twice for
-# the whole relocalize_time in one phase 2).
+# s amcl may stay sure while most of its scans do not fit the map before global localization
+# again (0: never): a cloud on a look-alike place stays there (phase 1's gmapping map of the lab
+# world: twice for the whole relocalize_time in one phase 2), fitting a scan now and then.
 max_misfit_time: 20.0
 # Lost after the gate: the median share of the last lost_window scans on the map's walls below
 # lost_agreement, and the inspector localizes again (localizer.LostCheck; lost_window 0: never).

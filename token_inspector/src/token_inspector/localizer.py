@@ -38,11 +38,17 @@ once all of these hold:
 
 A cloud that is sure on a look-alike place stays sure: amcl's recovery is
 off (as TurtleBot3 runs it), and nothing in the scans pulls it away. Once
-amcl has been sure for ``max_misfit_time`` seconds without a single scan
-fitting the map, the gate calls the cloud ``stuck`` and the caller spreads
-it again (measured on phase 1's gmapping map of the lab world: amcl was
-sure 3 s after the spread, 62-86 % of its beams on walls, and stayed there
-for the 120 s until the next spread; twice in one phase 2).
+amcl has been sure for ``max_misfit_time`` seconds and fewer than
+``STUCK_FIT_SHARE`` of its scans in that time fitted the map, the gate calls
+the cloud ``stuck`` and the caller spreads it again (measured on phase 1's
+gmapping map of the lab world: amcl was sure 3 s after the spread, 62-86 %
+of its beams on walls, and stayed there for the 120 s until the next
+spread; twice in one phase 2). A look-alike fits now and then: in a square
+room with one door, the cloud turned by half a turn about the room's
+centre had 80-92 % of its beams on walls (the right one 94-100 %), so
+the one scan in ten that fitted kept a "no scan fitted" clock from ever
+running out, and the robot waited for the next spread every time (the
+world of team_killed_robot.test: 155 s and more).
 
 Only estimates computed after the start count: an amcl_pose from before
 global localization describes the old, wrong belief.
@@ -69,6 +75,9 @@ MAX_STEP = 0.5
 # alone made 3 m of way in 36 s in a dead end (lab mission, phase 1's gmapping map: the gate
 # passed a look-alike place 2.3 m off).
 PATH_STEP = 0.1
+# Share of a sure cloud's scans that must fit the map over max_misfit_time for it not to be
+# stuck: a right cloud fits nearly all of them, one on a look-alike place a few.
+STUCK_FIT_SHARE = 0.5
 
 Estimate = namedtuple("Estimate", "stamp x y yaw var_x var_y var_yaw")
 Estimate.__doc__ = """One amcl_pose: stamp (s), pose in the map frame, variances of x, y (m^2), yaw (rad^2)."""
@@ -128,8 +137,8 @@ class LocalizationGate(object):
     confirm_distance, confirm_path: m the estimate must come in a straight
     line, or along its way, while confirming.
     confirm_turn: rad the heading must also have turned on that way.
-    max_misfit_time: s of sure estimates with no scan fitting before the cloud is
-    stuck (0: never).
+    max_misfit_time: s of sure estimates, fewer than STUCK_FIT_SHARE of their scans
+    fitting, before the cloud is stuck (0: never).
     relocalize_time: s after start() before a try that has not passed is given up
     (0: never).
     """
@@ -160,28 +169,33 @@ class LocalizationGate(object):
         self.started = None
         self.confirming = None  # the Stretch being confirmed
         self.localized = None   # the Estimate that passed the gate
-        self.misfit = None      # (first, latest) stamp of sure estimates since a scan last fitted
+        # (stamp, fits) of the sure estimates with a measured scan, the first one at or before
+        # max_misfit_time before the latest
+        self.verdicts = deque()
 
     def start(self, now):
         """Global localization was triggered at time now (s): forget any earlier result."""
         self.started = float(now)
         self.confirming = None
         self.localized = None
-        self.misfit = None
+        self.verdicts.clear()
 
     @property
     def stuck(self):
-        """Has amcl been sure for max_misfit_time with no scan fitting the map?"""
-        return (self.max_misfit_time > 0.0 and self.misfit is not None
-                and self.misfit[1] - self.misfit[0] >= self.max_misfit_time)
+        """Has amcl been sure for max_misfit_time with most of its scans not fitting the map?"""
+        if self.max_misfit_time == 0.0 or len(self.verdicts) < 2:
+            return False
+        fitted = sum(fits for _, fits in self.verdicts)
+        return (self.verdicts[-1][0] - self.verdicts[0][0] >= self.max_misfit_time
+                and fitted < STUCK_FIT_SHARE * len(self.verdicts))
 
     def respread_reason(self, now):
         """Why the particles must be spread again at time now (s); None while this try goes on."""
         if self.localized is not None or self.started is None:
             return None
         if self.stuck:
-            return ("amcl has been sure for %.0f s and no scan fitted the map there: a look-alike place"
-                    % self.max_misfit_time)
+            return ("amcl has been sure for %.0f s and most of its scans did not fit the map there: a "
+                    "look-alike place" % self.max_misfit_time)
         if 0.0 < self.relocalize_time < now - self.started:
             # A cloud that never settles where the scans fit, sure or not.
             return "not localized %.0f s after global localization" % self.relocalize_time
@@ -209,13 +223,13 @@ class LocalizationGate(object):
             return False
         if estimate.stamp - self.started < self.min_time:
             return False
+        if agreement is not None and self.confident(estimate):
+            self.verdicts.append((estimate.stamp, self.fits(agreement)))
+            while len(self.verdicts) > 1 and self.verdicts[1][0] <= estimate.stamp - self.max_misfit_time:
+                self.verdicts.popleft()
         if not self.fits(agreement):
             self.confirming = None
-            if agreement is not None and self.confident(estimate):
-                first = estimate.stamp if self.misfit is None else self.misfit[0]
-                self.misfit = (first, estimate.stamp)
             return False
-        self.misfit = None
         stretch = self.confirming
         if stretch is not None and math.hypot(estimate.x - stretch.latest.x,
                                               estimate.y - stretch.latest.y) > MAX_STEP:

@@ -135,16 +135,34 @@ def test_a_cloud_sure_where_no_scan_fits_is_stuck_after_the_misfit_time():
     assert not gate.stuck
 
 
-@pytest.mark.parametrize("agreement", [0.95, None])
-def test_one_fitting_scan_or_none_measured_keeps_a_cloud_from_being_stuck(agreement):
+def test_a_look_alike_that_fits_now_and_then_is_stuck_a_mostly_fitting_cloud_is_not():
+    look_alike, right = straight_gate(max_misfit_time=10.0), straight_gate(max_misfit_time=10.0)
+    for gate in (look_alike, right):
+        gate.start(0.0)
+    for stamp in range(1, 12):
+        look_alike.update(estimate(float(stamp)), 0.92 if stamp % 3 == 0 else 0.85)    # 3 of 11 fit
+        right.update(estimate(float(stamp)), 0.85 if stamp % 3 == 0 else 0.97)         # 8 of 11 fit
+    assert look_alike.stuck and not right.stuck
+
+
+def test_the_misfit_time_counts_the_latest_scans_only():
+    gate = straight_gate(max_misfit_time=10.0)
+    gate.start(0.0)
+    for stamp in range(1, 11):
+        gate.update(estimate(float(stamp)), 0.97)
+    for stamp in range(11, 16):
+        gate.update(estimate(float(stamp)), 0.7)
+    assert not gate.stuck               # 5 to 15 s: 6 of 11 fitted
+    for stamp in range(16, 22):
+        gate.update(estimate(float(stamp)), 0.7)
+    assert gate.stuck                   # 11 to 21 s: none
+
+
+def test_scans_not_measured_make_no_cloud_stuck():
     gate = straight_gate(max_misfit_time=10.0)
     gate.start(0.0)
     gate.update(estimate(1.0), 0.7)
-    gate.update(estimate(5.0), agreement)
-    gate.update(estimate(11.0), 0.7)
-    assert gate.stuck is (agreement is None)
-    gate.update(estimate(12.0), 0.95)
-    gate.update(estimate(21.0), 0.7)
+    gate.update(estimate(11.0), None)
     assert not gate.stuck
 
 
