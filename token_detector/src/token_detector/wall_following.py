@@ -24,6 +24,7 @@ lifecycle, with nothing to observe, start or stop).
 import math
 
 from token_detector.arbiter import Behaviour
+from token_detector.percepts import PATH_HALF_WIDTH
 
 MAX_LINEAR = 0.22    # m/s, TurtleBot3 Burger
 MAX_ANGULAR = 2.84   # rad/s
@@ -87,11 +88,18 @@ class WallFollowingParams(object):
         """Params from a mapping (e.g. the YAML ``wall_following`` block)."""
         return cls(**dict(values))
 
-    def steering(self, wall):
-        """The PD turn rate for a left-wall return (WallPoint)."""
+    def narrow(self, wall, right):
+        """Is the gap between the left-wall return (WallPoint) and the nearest range on the right
+        narrower than twice the wall distance?"""
+        return wall.range + right < 2.0 * self.wall_distance
+
+    def steering(self, wall, right=math.inf):
+        """The PD turn rate for a left-wall return (WallPoint) and the nearest range on the right:
+        in a narrow gap, towards its middle."""
         # Far beyond the preferred distance the robot should curve in, not
         # spin: the distance error counts at most up to the detection range.
-        error = min(wall.range, self.detection_distance) - self.wall_distance
+        target = min(self.wall_distance, 0.5 * (wall.range + right))
+        error = min(wall.range, self.detection_distance) - target
         return self.k_distance * error + self.k_bearing * (wall.bearing - math.pi / 2.0)
 
     def front_closeness(self, front):
@@ -141,7 +149,7 @@ class TurnTowardsWall(Behaviour):
     def act(self, percepts):
         wall = percepts.left_wall
         linear = self.params.max_speed
-        return limit_command(linear, linear / wall.range + self.params.steering(wall))
+        return limit_command(linear, linear / wall.range + self.params.steering(wall, percepts.sectors["right"]))
 
 
 class FollowWall(Behaviour):
@@ -159,9 +167,15 @@ class FollowWall(Behaviour):
         return wall_in_reach(percepts, self.params)
 
     def act(self, percepts):
-        front = percepts.sectors["front"]
-        angular = (self.params.steering(percepts.left_wall)
-                   - self.params.k_front * self.params.front_closeness(front))
+        wall, right, front = percepts.left_wall, percepts.sectors["right"], percepts.sectors["front"]
+        turn = -self.params.k_front * self.params.front_closeness(front)
+        if self.params.narrow(wall, right) and percepts.sectors["front_right"] < percepts.sectors["front_left"]:
+            # Between two walls nearer than the preferred distance allows, a small turn to the
+            # right brings the right wall into the front cone, and turning right from it turned
+            # the robot on into it, round and round (measured: a 0.40 m corridor with phase 2's
+            # 0.30 m, for the whole run): there the robot turns away from the nearer side.
+            turn = -turn
+        angular = self.params.steering(wall, right) + turn
         linear = self.params.forward_speed(front)
         # A sharp turn is a corner: take it slowly so the body stays clear.
         linear /= 1.0 + abs(angular)

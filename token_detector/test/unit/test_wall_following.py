@@ -65,6 +65,19 @@ def test_follow_wall_steers_back_to_the_preferred_distance():
     assert follow.act(straight_wall(0.2, heading_error=-0.3))[1] > 0.0  # heading out: left
 
 
+def test_in_a_corridor_narrower_than_twice_the_wall_distance_the_robot_keeps_to_its_middle():
+    # Phase 2's 0.30 m in a corridor with 0.18 m to each wall: straight on along its middle, and
+    # turned towards the right wall (nearest ahead on the right) it turns left, away from it.
+    follow = FollowWall(WallFollowingParams(wall_distance=0.30, detection_distance=0.40))
+    middle = straight_wall(0.18)
+    middle.sectors["right"] = 0.18
+    assert follow.act(middle)[1] == pytest.approx(0.0, abs=1e-9)
+    towards_right = percepts(front=0.3, front_left=0.45, left=0.19, wall=WallPoint(0.18, math.pi / 2 + 0.35))
+    towards_right.sectors.update(front_right=0.22, right=0.18)
+    assert follow.act(towards_right)[1] > 0.0
+    assert follow.act(percepts(front=0.3, front_left=0.45, left=0.19, wall=WallPoint(0.18, math.pi / 2 + 0.35)))[1] < 0.0
+
+
 def test_follow_wall_turns_right_on_the_spot_before_a_wall_ahead():
     corner = percepts(front=0.18, front_left=0.25, left=0.2, wall=WallPoint(0.18, 0.05))
     linear, angular = FollowWall().act(corner)

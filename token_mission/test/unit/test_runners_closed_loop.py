@@ -1,14 +1,18 @@
-"""WallFollowerRunner in closed loop on labyrinth_sim's Robot and Lidar in a real lab map."""
+"""Phase 2's wall followers in closed loop on labyrinth_sim's Robot and Lidar: the WallFollowerRunner in a
+real lab map, the WallLocalizer in a narrow corridor."""
 import math
 import os
 
 import pytest
+import yaml
 
 from labyrinth_sim import lidar as lidar_module
 from labyrinth_sim.lidar import Lidar
 from labyrinth_sim.robot import OdometryDrift, Robot
 from labyrinth_sim.world_loaders import load_world
 from token_detector.percepts import percepts_from_scan
+from token_detector.wall_following import WallFollowingParams
+from token_inspector.localizer import LocalizationGate, WallLocalizer
 from token_inspector.runners import WallFollowerRunner
 
 
@@ -17,23 +21,36 @@ LAB_MAP = os.path.join(os.path.dirname(__file__), "..", "..", "..", "maps", "lab
 
 
 TOKEN_4 = (0.746, -0.163)
+HEADON = os.path.join(os.path.dirname(__file__), "..", "worlds", "headon", "headon.yaml")
+HEADON_CORRIDOR = (1.5, 4.0)    # its x range
+INSPECTOR_PARAMS = os.path.join(os.path.dirname(__file__), "..", "..", "..", "token_inspector", "param",
+                                "inspector.yaml")
 
 
-def drive_wall_follower_runner(world, pose, goal, duration=60.0, control_period=0.1):
-    """Closed loop as the inspector runs it: (bumps, final pose); stops on the goal (5 cm)."""
+def drive(world, pose, step, done, duration, control_period=0.1):
+    """Closed loop as the inspector runs it: step(percepts) -> command until done(robot) or duration
+    s; the robot."""
     robot = Robot(world, pose=pose, drift=OdometryDrift.perfect())
     lidar = Lidar(world, seed=0)
-    runner = WallFollowerRunner()
-    runner.start(goal)
     next_scan = 0.0
-    while robot.time < duration and math.hypot(robot.pose[0] - goal[0], robot.pose[1] - goal[1]) > 0.05:
+    while robot.time < duration and not done(robot):
         if robot.time >= next_scan - 1e-9:
             ranges = lidar.scan(robot.pose)
             next_scan += 1.0 / lidar_module.SCAN_RATE
         percepts = percepts_from_scan(ranges, lidar_module.ANGLE_MIN, lidar_module.ANGLE_INCREMENT,
-                                      lidar_module.RANGE_MIN, lidar_module.RANGE_MAX, pose=robot.pose)
-        robot.command(*runner.step(percepts))
+                                      lidar_module.RANGE_MIN, lidar_module.RANGE_MAX, pose=robot.pose,
+                                      time=robot.time)
+        robot.command(*step(percepts))
         robot.step(control_period)
+    return robot
+
+
+def drive_wall_follower_runner(world, pose, goal, duration=60.0):
+    """The runner towards goal: (bumps, final pose); stops on the goal (5 cm)."""
+    runner = WallFollowerRunner()
+    runner.start(goal)
+    robot = drive(world, pose, runner.step,
+                  lambda robot: math.hypot(robot.pose[0] - goal[0], robot.pose[1] - goal[1]) <= 0.05, duration)
     return robot.bumps, robot.pose
 
 
@@ -51,3 +68,23 @@ def test_wall_follower_runner_from_beside_a_wall_reaches_the_token_without_conta
     bumps, end = drive_wall_follower_runner(load_world(LAB_MAP), pose, TOKEN_4)
     assert bumps == 0
     assert math.hypot(end[0] - TOKEN_4[0], end[1] - TOKEN_4[1]) <= 0.05
+
+
+def in_headon_corridor(pose):
+    return HEADON_CORRIDOR[0] < pose[0] < HEADON_CORRIDOR[1]
+
+
+@pytest.mark.parametrize("pose", [
+    (3.589, 0.733, -2.293),    # a kidnapped start of bench_phase2.py: the robot spun there for 400 s
+    (3.0, 0.75, 0.0),
+    (2.5, 0.70, -1.0),
+    (2.2, 0.72, -2.9),
+])
+def test_the_wall_localizer_leaves_a_corridor_narrower_than_twice_its_wall_distance(pose):
+    # The headon world's corridor is 0.40 m wide, phase 2's wall distance 0.30 m.
+    with open(INSPECTOR_PARAMS) as f:
+        params = WallFollowingParams.from_dict(yaml.safe_load(f)["wall_following"])
+    localizer = WallLocalizer(LocalizationGate(), params)
+    robot = drive(load_world(HEADON), pose, localizer.step, lambda robot: not in_headon_corridor(robot.pose), 40.0)
+    assert robot.bumps == 0
+    assert not in_headon_corridor(robot.pose)
