@@ -7,7 +7,11 @@ stands in a team mate's way when it is within ``clearance`` of the first
 stands in the other's way and the other does not stand in its own (the other
 has somewhere to go that this one blocks), or when each stands in the other's
 way and its name sorts after the other's. Both robots judge the same shared
-poses and plans, so one of them gives way and the other drives on.
+poses and plans, so one of them gives way and the other drives on. A robot
+that drives ahead of the other, its plan leaving the way the other's plan
+goes on there, does not give way: the other follows it (measured on the lab
+world: three robots in one corridor gave way to each other in turn, the first
+of a convoy to the one behind it, for minutes).
 
 Giving way (``GiveWay``): the robot drives to a refuge, the nearest point it
 reaches without passing the other robot that lies ``clearance`` from the
@@ -58,14 +62,39 @@ class Mate(object):
         self.name, self.position, self.plan = name, tuple(position), np.asarray(plan, dtype=float).reshape(-1, 2)
 
 
+def leaving_direction(path, index, run):
+    """The unit direction from path[index] to its first point run m farther along, None when
+    the path ends first or has no length there."""
+    for point in path[index + 1:]:
+        step = point - path[index]
+        length = math.hypot(*step)
+        if length >= run:
+            return step / length
+    return None
+
+
+def drives_ahead(position, plan, mate_plan, run):
+    """Does a robot at position with plan leave the way mate_plan goes on from there (both
+    headed within 90 degrees of each other over their next run m)?"""
+    plan, mate_plan = np.asarray(plan, dtype=float).reshape(-1, 2), np.asarray(mate_plan, dtype=float).reshape(-1, 2)
+    if not len(plan) or not len(mate_plan):
+        return False
+    nearest = int(np.argmin(np.hypot(mate_plan[:, 0] - position[0], mate_plan[:, 1] - position[1])))
+    mine, its = leaving_direction(plan, 0, run), leaving_direction(mate_plan, nearest, run)
+    return mine is not None and its is not None and float(mine.dot(its)) > 0.0
+
+
 def yields_to(me, position, plan, mates, meet_distance, clearance, horizon):
     """The mate robot me gives way to (its name sorts first among several), None to drive on."""
     ahead = path_ahead(plan, horizon)
     for mate in sorted(mates, key=lambda mate: mate.name):
         if math.hypot(mate.position[0] - position[0], mate.position[1] - position[1]) > meet_distance:
             continue
-        in_its_way = near_path(position, path_ahead(mate.plan, horizon), clearance)
+        its_way = path_ahead(mate.plan, horizon)
+        in_its_way = near_path(position, its_way, clearance)
         in_my_way = near_path(mate.position, ahead, clearance)
+        if in_its_way and not in_my_way and drives_ahead(position, ahead, its_way, clearance):
+            continue
         if in_its_way and (not in_my_way or me > mate.name):
             return mate
     return None

@@ -38,6 +38,16 @@ def test_a_robot_standing_in_the_way_gives_way_whatever_its_name():
     assert yields_to("tb3_1", driving.position, driving.plan, [standing], 1.0, 0.3, 2.0) is None
 
 
+def test_a_robot_driving_ahead_the_same_way_is_followed_not_given_way_by():
+    behind = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8))
+    ahead = Mate("tb3_1", (1.8, 0.15), line(1.8, 3.5))
+    turning_back = Mate("tb3_1", (1.8, 0.15), line(1.8, 0.2))
+    assert yields_to("tb3_1", ahead.position, ahead.plan, [behind], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_0", behind.position, behind.plan, [ahead], 1.0, 0.3, 2.0) is None
+    # Its plan back the other way: a head-on meeting, the later name gives way.
+    assert yields_to("tb3_1", turning_back.position, turning_back.plan, [behind], 1.0, 0.3, 2.0) is behind
+
+
 def test_robots_apart_or_out_of_each_others_way_drive_on():
     far = Mate("tb3_0", (0.2, 0.15), line(0.2, 3.8))
     assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [far], 1.0, 0.3, 2.0) is None
