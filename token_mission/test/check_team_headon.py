@@ -22,8 +22,6 @@ from labyrinth_sim.world_loaders import load_world
 from map_files.token_file import read_tokens
 from token_inspector.teammates import PLACED
 
-STALL = 1.0     # s of each wheel stall, renewed every half second while the other localizes
-
 
 class TeamHeadOn(TeamPhase2):
     def copy_token_files(self):
@@ -44,8 +42,6 @@ class TeamHeadOn(TeamPhase2):
     def setUp(self):
         super(TeamHeadOn, self).setUp()
         self.phases, self.gave_way = {}, []
-        self.faults = dict((name, rospy.Publisher("/sim/%s/fault" % name, String, queue_size=1))
-                           for name in self.names)
         for name in self.names:
             rospy.Subscriber("/%s/inspector/phase" % name, String,
                              lambda msg, name=name: self.phases.__setitem__(name, msg.data))
@@ -56,7 +52,7 @@ class TeamHeadOn(TeamPhase2):
         placed = [name for name in self.names if self.phases.get(name) in PLACED]
         if len(placed) < len(self.names):
             for name in placed:
-                self.faults[name].publish("{kind: wheel_stall, duration: %g}" % STALL)
+                self.stall(name)
 
     def test_team_phase2(self):
         super(TeamHeadOn, self).test_team_phase2()

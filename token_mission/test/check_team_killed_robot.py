@@ -4,13 +4,15 @@
 
 In the world headon (two rooms and a corridor between them, two tokens in each room, each
 0.85 m or more from the corridor's mouth) tb3_0 starts in the west room and tb3_1 in the east
-room, on one token file. ``KILL_DELAY`` s after tb3_1's scheduler named its next token
-following its first visit, once tb3_1 stands in the east room off the corridor's mouth, its
-nodes are stopped for good and it stands there, on or beside the token it visited (a robot
-switched off where the others can pass it: measured, one killed 0.55 m from the mouth on its
-way kept the other out of the room). Checks, beyond team_phase2's for the
-robots left (each prints Finished): tb3_1 was killed, and every token is visited once by the
-team, the one tb3_1 was driving to by another.
+room, on one token file. tb3_0 stands (the simulator stalls its wheels) from its localization
+until tb3_1 has visited a token, so that tb3_1 always has a next one (measured: tb3_0 took
+the east room's other token while tb3_1 went to its first). ``KILL_DELAY`` s after tb3_1's
+scheduler named its next token following its first visit, once tb3_1 stands in the east room
+off the corridor's mouth, its nodes are stopped for good and it stands there, on or beside
+the token it visited (a robot switched off where the others can pass it: measured, one
+killed 0.55 m from the mouth on its way kept the other out of the room). Checks, beyond
+team_phase2's for the robots left (each prints Finished): tb3_1 was killed, and every token
+is visited once by the team, the one tb3_1 was driving to by another.
 """
 import math
 import sys
@@ -41,6 +43,10 @@ class TeamKilledRobot(TeamPhase2):
 
     def during(self, now, records):
         record = records[KILLED]
+        if not record.visited:
+            for name in self.names:
+                if name != KILLED and records[name].localized is not None:
+                    self.stall(name)
         if self.kill_at is None and record.visited and record.heading_for_next():
             self.kill_at = now + KILL_DELAY
         if self.killed_at is not None or self.kill_at is None or now < self.kill_at or not record.truth:

@@ -19,6 +19,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import PointStamped, PoseStamped
 from rosgraph_msgs.msg import Log
+from std_msgs.msg import String
 
 import roslaunch
 from current_pos.conversions import planar_from_pose
@@ -27,6 +28,7 @@ from map_files.token_file import read_tokens
 from token_mission import sim_runs
 
 TIME_LIMIT = 300.0          # sim s for the whole phase
+STALL = 1.0                 # s of one wheel stall (stall(name)), renewed every half second as it goes on
 
 
 class TeamPhase2(unittest.TestCase):
@@ -45,6 +47,8 @@ class TeamPhase2(unittest.TestCase):
         if coordination == "central":
             launches["team"] = [(os.path.join(launch_folder, "team_planner.launch"),
                                  ["token_file:=" + self.token_files[self.names[0]], "team:=" + team])]
+        self.faults = dict((name, rospy.Publisher("/sim/%s/fault" % name, String, queue_size=1))
+                           for name in self.names)
         # One launch per robot, so that one robot's nodes can be stopped alone.
         uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
         self.launches = dict((name, roslaunch.parent.ROSLaunchParent(uuid, files)) for name, files in launches.items())
@@ -64,6 +68,10 @@ class TeamPhase2(unittest.TestCase):
 
     def during(self, now, records):
         """Called every half second of the run with each robot's sim_runs.RunRecord."""
+
+    def stall(self, name):
+        """Robot name's wheels ignore its commands for STALL s (the simulator's wheel_stall fault)."""
+        self.faults[name].publish("{kind: wheel_stall, duration: %g}" % STALL)
 
     def finishing(self):
         """The robots that must print Finished."""
