@@ -16,6 +16,9 @@ k_distance v phi = 0, critically damped near k_bearing = 2 sqrt(k_distance v).
 The same law handles corners without special cases: a wall ahead pulls the
 nearest return towards the front (theta -> 0, turn right), a wall that ends
 leaves its end point abeam and then behind (theta > pi/2, turn left round it).
+Between two walls nearer than twice the wall distance (phase 2's 0.30 m in a
+0.40 m corridor) the law aims at the middle, and a wall ahead on the right
+turns the robot left (FollowWall).
 
 The behaviours here have guards and commands only (token_detector.arbiter's
 lifecycle, with nothing to observe, start or stop).
