@@ -92,16 +92,17 @@ class WallFollowingParams(object):
         return cls(**dict(values))
 
     def narrow(self, wall, right):
-        """Is the gap between the left-wall return (WallPoint) and the nearest range on the right
-        narrower than twice the wall distance?"""
-        return wall.range + right < 2.0 * self.wall_distance
+        """Is the robot in a corridor narrower than twice the wall distance: the left-wall return
+        (WallPoint) beside it, and it and the nearest range on the right that near?"""
+        beside = abs(wall.bearing - math.pi / 2.0) < math.pi / 4.0
+        return beside and wall.range + right < 2.0 * self.wall_distance
 
     def steering(self, wall, right=math.inf):
         """The PD turn rate for a left-wall return (WallPoint) and the nearest range on the right:
         in a narrow gap, towards its middle."""
         # Far beyond the preferred distance the robot should curve in, not
         # spin: the distance error counts at most up to the detection range.
-        target = min(self.wall_distance, 0.5 * (wall.range + right))
+        target = min(self.wall_distance, 0.5 * (wall.range + right)) if self.narrow(wall, right) else self.wall_distance
         error = min(wall.range, self.detection_distance) - target
         return self.k_distance * error + self.k_bearing * (wall.bearing - math.pi / 2.0)
 

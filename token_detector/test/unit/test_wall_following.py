@@ -78,6 +78,15 @@ def test_in_a_corridor_narrower_than_twice_the_wall_distance_the_robot_keeps_to_
     assert follow.act(percepts(front=0.3, front_left=0.45, left=0.19, wall=WallPoint(0.18, math.pi / 2 + 0.35)))[1] < 0.0
 
 
+def test_in_a_corner_with_walls_ahead_and_right_the_robot_turns_right_as_ever():
+    # Measured on the lab world, from phase 2's start of a team robot: the left return ahead
+    # (a corner), the right wall near: not a corridor, the wall ahead turns the robot right.
+    follow = FollowWall(WallFollowingParams(wall_distance=0.30, detection_distance=0.40))
+    corner = percepts(front=0.178, front_left=0.195, left=0.395, wall=WallPoint(0.178, 0.105))
+    corner.sectors.update(front_right=0.156, right=0.150)
+    assert follow.act(corner)[1] < -2.0
+
+
 def test_follow_wall_turns_right_on_the_spot_before_a_wall_ahead():
     corner = percepts(front=0.18, front_left=0.25, left=0.2, wall=WallPoint(0.18, 0.05))
     linear, angular = FollowWall().act(corner)

@@ -23,6 +23,7 @@ LAB_MAP = os.path.join(os.path.dirname(__file__), "..", "..", "..", "maps", "lab
 TOKEN_4 = (0.746, -0.163)
 HEADON = os.path.join(os.path.dirname(__file__), "..", "worlds", "headon", "headon.yaml")
 HEADON_CORRIDOR = (1.5, 4.0)    # its x range
+LAB_WORLD = os.path.join(os.path.dirname(__file__), "..", "..", "..", "labyrinth_sim", "worlds", "lab.yaml")
 INSPECTOR_PARAMS = os.path.join(os.path.dirname(__file__), "..", "..", "..", "token_inspector", "param",
                                 "inspector.yaml")
 
@@ -82,9 +83,22 @@ def in_headon_corridor(pose):
 ])
 def test_the_wall_localizer_leaves_a_corridor_narrower_than_twice_its_wall_distance(pose):
     # The headon world's corridor is 0.40 m wide, phase 2's wall distance 0.30 m.
-    with open(INSPECTOR_PARAMS) as f:
-        params = WallFollowingParams.from_dict(yaml.safe_load(f)["wall_following"])
-    localizer = WallLocalizer(LocalizationGate(), params)
-    robot = drive(load_world(HEADON), pose, localizer.step, lambda robot: not in_headon_corridor(robot.pose), 40.0)
+    robot = drive(load_world(HEADON), pose, wall_localizer().step, lambda robot: not in_headon_corridor(robot.pose),
+                  40.0)
     assert robot.bumps == 0
     assert not in_headon_corridor(robot.pose)
+
+
+def wall_localizer():
+    with open(INSPECTOR_PARAMS) as f:
+        return WallLocalizer(LocalizationGate(), WallFollowingParams.from_dict(yaml.safe_load(f)["wall_following"]))
+
+
+def test_the_wall_localizer_leaves_a_corner_with_walls_ahead_and_right():
+    # Where a team robot of bench_team.py stood for 1500 s on the lab world: its left return ahead
+    # and the right wall near were taken for a narrow corridor, its right turn cancelled.
+    start = (5.815, 4.379, -0.278)
+    robot = drive(load_world(LAB_WORLD), start, wall_localizer().step,
+                  lambda robot: math.hypot(robot.pose[0] - start[0], robot.pose[1] - start[1]) > 0.5, 40.0)
+    assert robot.bumps == 0
+    assert math.hypot(robot.pose[0] - start[0], robot.pose[1] - start[1]) > 0.5
