@@ -27,7 +27,6 @@ lifecycle, with nothing to observe, start or stop).
 import math
 
 from token_detector.arbiter import Behaviour
-from token_detector.percepts import PATH_HALF_WIDTH
 
 MAX_LINEAR = 0.22    # m/s, TurtleBot3 Burger
 MAX_ANGULAR = 2.84   # rad/s
