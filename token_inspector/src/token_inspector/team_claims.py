@@ -69,8 +69,9 @@ class TeamClaims(object):
         return [robot for robot, heard in self._heard.items() if now - heard <= self.lapse]
 
     def _live_claims(self, now):
+        live = set(self.live(now))
         return [(robot, token, since) for robot, (token, since) in self._approaching.items()
-                if now - self._heard[robot] <= self.lapse and token not in self.visited]
+                if robot in live and token not in self.visited]
 
     def taken(self, now):
         """Tokens another robot heard from within ``lapse`` approaches."""
