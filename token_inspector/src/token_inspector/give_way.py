@@ -11,13 +11,17 @@ poses and plans, so one of them gives way and the other drives on. A robot
 that drives ahead of the other, its plan leaving the way the other's plan
 goes on there, does not give way: the other follows it (measured on the lab
 world: three robots in one corridor gave way to each other in turn, the first
-of a convoy to the one behind it, for minutes).
+of a convoy to the one behind it, for minutes). Two robots that touch
+(``touch_distance``) with neither in the other's way, as when both lost their
+plans to each other's bodies in their costmaps, are a meeting too: the later
+name backs off (measured on the lab world: two robots stood touching for 300 s,
+neither with a plan, so neither in the other's way).
 
 Giving way (``GiveWay``): the robot drives to a refuge, the nearest point it
 reaches without passing the other robot that lies ``clearance`` from the
-other's whole plan and from its body (``refuge``), and stands there until the
-other no longer has this robot in its way and is ``meet_distance`` away or
-stands (it has no plan: arrived), or for ``max_wait`` s at most; then it
+other's place and whole plan (``refuge``), and stands there until the other no
+longer has this robot in its way and is ``meet_distance`` away or stands (it
+has no plan: arrived) out of touch, or for ``max_wait`` s at most; then it
 carries on to its own goal.
 """
 import math
@@ -84,11 +88,12 @@ def drives_ahead(position, plan, mate_plan, run):
     return mine is not None and its is not None and float(mine.dot(its)) > 0.0
 
 
-def yields_to(me, position, plan, mates, meet_distance, clearance, horizon):
+def yields_to(me, position, plan, mates, meet_distance, clearance, horizon, touch_distance):
     """The mate robot me gives way to (its name sorts first among several), None to drive on."""
     ahead = path_ahead(plan, horizon)
     for mate in sorted(mates, key=lambda mate: mate.name):
-        if math.hypot(mate.position[0] - position[0], mate.position[1] - position[1]) > meet_distance:
+        apart = math.hypot(mate.position[0] - position[0], mate.position[1] - position[1])
+        if apart > meet_distance:
             continue
         its_way = path_ahead(mate.plan, horizon)
         in_its_way = near_path(position, its_way, clearance)
@@ -97,12 +102,14 @@ def yields_to(me, position, plan, mates, meet_distance, clearance, horizon):
             continue
         if in_its_way and (not in_my_way or me > mate.name):
             return mate
+        if apart < touch_distance and not in_its_way and not in_my_way and me > mate.name:
+            return mate
     return None
 
 
 def refuge(free, resolution, origin, position, mate, clearance):
     """The nearest point (x, y) on the free grid that position reaches without passing mate and
-    that lies clearance from mate's plan and body; None when there is none.
+    that lies clearance from mate's place and plan; None when there is none.
 
     free: boolean grid of the cells the robot's centre may occupy, row 0 at the bottom, cell
     (0, 0)'s corner at origin (x, y) (grid_navigation.geodesic.FreeSpace's); position: a point
@@ -115,7 +122,8 @@ def refuge(free, resolution, origin, position, mate, clearance):
     to_mate = np.hypot(xs - mate.position[0], ys - mate.position[1])
     body = (to_mate < clearance) & (to_mate < np.hypot(xs - position[0], ys - position[1]))
     distances = geodesic_distances(free & ~body, resolution, origin, position)
-    off_path = ~body & (path_distances(xs, ys, _thinned(mate.plan, clearance / 4.0)) >= clearance)
+    occupied = np.vstack([[mate.position], _thinned(mate.plan, clearance / 4.0)])
+    off_path = ~body & (path_distances(xs, ys, occupied) >= clearance)
     candidates = np.where(off_path & np.isfinite(distances), distances, np.inf)
     best = np.unravel_index(np.argmin(candidates), candidates.shape)
     if not np.isfinite(candidates[best]):
@@ -143,17 +151,19 @@ class GiveWay(object):
     find_refuge(mate) is refuge() on the robot's map. ``mate`` is the name given way to.
     """
 
-    def __init__(self, me, meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0):
+    def __init__(self, me, meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0, touch_distance=0.25):
         self.me = me
         self.meet_distance = float(meet_distance)
         self.clearance = float(clearance)
+        self.touch_distance = float(touch_distance)
         self.horizon = float(horizon)
         self.max_wait = float(max_wait)
         self.mate = self.refuge = self.since = None
 
     def step(self, now, position, plan, mates, find_refuge):
         if self.mate is None:
-            mate = yields_to(self.me, position, plan, mates, self.meet_distance, self.clearance, self.horizon)
+            mate = yields_to(self.me, position, plan, mates, self.meet_distance, self.clearance, self.horizon,
+                             self.touch_distance)
             if mate is None:
                 return GO_ON
             self.mate, self.since, self.refuge = mate.name, now, find_refuge(mate)
@@ -165,7 +175,8 @@ class GiveWay(object):
         return DRIVE if self.refuge is not None else STAND
 
     def _passed(self, mate, position):
-        """The mate no longer has position in its way, and it is far or it stands."""
-        far = math.hypot(mate.position[0] - position[0], mate.position[1] - position[1]) > self.meet_distance
-        return (far or not len(mate.plan)) and not near_path(position, path_ahead(mate.plan, self.horizon),
-                                                             self.clearance)
+        """The mate no longer has position in its way, and it is far or it stands out of touch."""
+        apart = math.hypot(mate.position[0] - position[0], mate.position[1] - position[1])
+        stands = not len(mate.plan) and apart >= self.touch_distance
+        return (apart > self.meet_distance or stands) and not near_path(position, path_ahead(mate.plan, self.horizon),
+                                                                        self.clearance)

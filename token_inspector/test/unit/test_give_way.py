@@ -27,32 +27,32 @@ def test_near_path_measures_to_the_segments():
 def test_head_on_the_later_name_gives_way_and_the_other_drives_on():
     tb3_0 = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8))
     tb3_1 = Mate("tb3_1", (2.0, 0.15), line(2.0, 0.2))
-    assert yields_to("tb3_1", tb3_1.position, tb3_1.plan, [tb3_0], 1.0, 0.3, 2.0) is tb3_0
-    assert yields_to("tb3_0", tb3_0.position, tb3_0.plan, [tb3_1], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_1", tb3_1.position, tb3_1.plan, [tb3_0], 1.0, 0.3, 2.0, 0.25) is tb3_0
+    assert yields_to("tb3_0", tb3_0.position, tb3_0.plan, [tb3_1], 1.0, 0.3, 2.0, 0.25) is None
 
 
 def test_a_robot_standing_in_the_way_gives_way_whatever_its_name():
     driving = Mate("tb3_1", (1.2, 0.15), line(1.2, 3.8))
     standing = Mate("tb3_0", (2.0, 0.15), [])
-    assert yields_to("tb3_0", standing.position, standing.plan, [driving], 1.0, 0.3, 2.0) is driving
-    assert yields_to("tb3_1", driving.position, driving.plan, [standing], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_0", standing.position, standing.plan, [driving], 1.0, 0.3, 2.0, 0.25) is driving
+    assert yields_to("tb3_1", driving.position, driving.plan, [standing], 1.0, 0.3, 2.0, 0.25) is None
 
 
 def test_a_robot_driving_ahead_the_same_way_is_followed_not_given_way_by():
     behind = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8))
     ahead = Mate("tb3_1", (1.8, 0.15), line(1.8, 3.5))
     turning_back = Mate("tb3_1", (1.8, 0.15), line(1.8, 0.2))
-    assert yields_to("tb3_1", ahead.position, ahead.plan, [behind], 1.0, 0.3, 2.0) is None
-    assert yields_to("tb3_0", behind.position, behind.plan, [ahead], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_1", ahead.position, ahead.plan, [behind], 1.0, 0.3, 2.0, 0.25) is None
+    assert yields_to("tb3_0", behind.position, behind.plan, [ahead], 1.0, 0.3, 2.0, 0.25) is None
     # Its plan back the other way: a head-on meeting, the later name gives way.
-    assert yields_to("tb3_1", turning_back.position, turning_back.plan, [behind], 1.0, 0.3, 2.0) is behind
+    assert yields_to("tb3_1", turning_back.position, turning_back.plan, [behind], 1.0, 0.3, 2.0, 0.25) is behind
 
 
 def test_robots_apart_or_out_of_each_others_way_drive_on():
     far = Mate("tb3_0", (0.2, 0.15), line(0.2, 3.8))
-    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [far], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [far], 1.0, 0.3, 2.0, 0.25) is None
     beside = Mate("tb3_0", (2.0, 0.9), line(2.0, 0.9, y=0.9))
-    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [beside], 1.0, 0.3, 2.0) is None
+    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [beside], 1.0, 0.3, 2.0, 0.25) is None
 
 
 def test_the_refuge_is_the_pocket_off_the_others_way_not_behind_it():
@@ -90,3 +90,23 @@ def test_a_refuge_is_found_when_the_two_robots_stand_nearer_than_the_clearance()
     mate = Mate("tb3_0", (1.85, 0.15), line(1.85, 3.8))
     x, y = refuge(free, RESOLUTION, (0.0, 0.0), (2.05, 0.15), mate, 0.3)
     assert 2.5 <= x <= 2.8 and y >= 0.45
+
+
+def test_two_robots_touching_without_plans_the_later_name_backs_off_out_of_touch():
+    free = corridor_with_pocket()
+    free[4:, :] = False     # no pocket: the one way off is back along the corridor
+    tb3_0, tb3_1 = Mate("tb3_0", (1.8, 0.15), []), Mate("tb3_1", (2.0, 0.15), [])
+    assert yields_to("tb3_1", tb3_1.position, tb3_1.plan, [tb3_0], 1.0, 0.3, 2.0, 0.25) is tb3_0
+    assert yields_to("tb3_0", tb3_0.position, tb3_0.plan, [tb3_1], 1.0, 0.3, 2.0, 0.25) is None
+    # Out of touch, neither in the other's way: both drive on.
+    assert yields_to("tb3_1", (2.1, 0.15), [], [tb3_0], 1.0, 0.3, 2.0, 0.25) is None
+
+    rule = GiveWay("tb3_1", meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0, touch_distance=0.25)
+
+    def find(mate):
+        return refuge(free, RESOLUTION, (0.0, 0.0), (2.0, 0.15), mate, 0.3)
+    assert rule.step(0.0, tb3_1.position, [], [tb3_0], find) == DRIVE
+    x, y = rule.refuge
+    assert 2.1 <= x <= 2.25, "backs off away from tb3_0, out of its clearance and no farther"
+    assert rule.step(1.0, (2.05, 0.15), [], [tb3_0], find) == DRIVE, "still in touch: it goes on backing off"
+    assert rule.step(2.0, (x, y), [], [tb3_0], find) == GO_ON
