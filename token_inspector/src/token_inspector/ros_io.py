@@ -39,7 +39,7 @@ from token_inspector.give_way import GiveWay, Mate, refuge
 from token_inspector.localizer import estimate_from_covariance
 from token_inspector.scan_agreement import ScanAgreement
 from token_inspector.team_claims import WAIT, TeamClaims, TeamSchedule
-from token_inspector.teammates import PLACED, robot_names
+from token_inspector.teammates import DONE, PLACED, robot_names, still_on_the_way
 
 NOTHING_FOUND = -1     # GimmeGoal id for "no token" (request) and "all found" (answer)
 SERVICE_RETRY = 2.0    # s between attempts to reach a missing service
@@ -50,6 +50,7 @@ LOG_PERIOD = 10.0      # s between repeated waiting messages
 WAIT_PERIOD = 0.2      # s between looks at the team while the scheduler's answer is pending
 CLEAR_WAIT = 5.0       # s to wait for move_base's clear_costmaps service
 FAREWELL = 1.0         # s the last messages get to leave before the node exits
+MATE_SILENCE = 10.0    # s without a team mate's pose before a finished robot stops giving way to it
 VISITED_NAMESPACE = "visited"   # marker namespace of the visited tokens (mission_recorder reads it)
 POSE_TF, FEEDBACK = "pose_tf", "feedback"   # the visit evidence's pose sources
 DRIVE_SCAN_LAG = 0.5   # s a drive scan may lag the scan before the wall followers drive on the scan alone
@@ -174,13 +175,14 @@ class Mates(object):
         me = rospy.get_param("~robot", rospy.get_namespace().strip("/"))
         self.me = me
         self.names = sorted(name for name in robot_names(team) if name != me)
-        self.poses, self.phases = {}, {}
+        self.poses, self.phases, self.heard = {}, {}, {}
         for name in self.names:
             rospy.Subscriber("/%s/pose_tf" % name, PoseTF, self.on_pose, callback_args=name, queue_size=1)
             rospy.Subscriber("/%s/inspector/phase" % name, String, self.on_phase, callback_args=name, queue_size=1)
 
     def on_pose(self, msg, name):
         self.poses[name] = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
+        self.heard[name] = rospy.get_time()
 
     def on_phase(self, msg, name):
         self.phases[name] = msg.data
@@ -223,6 +225,15 @@ class TeamWay(object):
         answer = self.rule.step(now, pose[:2], self.plan(self.rule.me, now), mates,
                                 lambda mate: self.refuge(pose, mate))
         return answer, self.rule.refuge, self.rule.mate
+
+    def linger(self, stand_by, rate):
+        """Once this robot has finished: stand_by(True) (approach.Standby's giving way) every rate
+        tick while a team mate is still on its way, then stand_by(False)."""
+        while not rospy.is_shutdown() and still_on_the_way(self.mates.names, self.mates.phases, self.mates.heard,
+                                                           rospy.get_time(), MATE_SILENCE):
+            stand_by(True)
+            rate.sleep()
+        stand_by(False)
 
     def refuge(self, pose, mate):
         space = self.senses.free_space
@@ -509,17 +520,20 @@ class Outputs(object):
                                           (r, g, b, 1.0), self.frame_id, rospy.Time.now()))
         self.marker_pub.publish(markers)
 
-    def finished(self, given_up=()):
-        """No token left: stand still, say Finished (all visited) or which were given up; exit when
-        exit_when_finished, else stay until Ctrl-C."""
+    def finished(self, given_up=(), linger=None):
+        """No token left: stand still, say Finished (all visited) or which were given up, run
+        linger() if given (a team robot: TeamWay.linger); exit when exit_when_finished, else stay
+        until Ctrl-C."""
         self.stop()
-        self.phase("done")
+        self.phase(DONE)
         if given_up:
             rospy.logerr("inspector: stopped without tokens %s: the robot could not reach them (a wall moved?)",
                          ", ".join(map(str, given_up)))
         else:
             rospy.loginfo("Finished")
             print("Finished", flush=True)
+        if linger is not None:
+            linger()
         if self.exit_when_finished:
             rospy.sleep(FAREWELL)   # publishing is asynchronous: "done" gets time to reach the subscribers
         else:

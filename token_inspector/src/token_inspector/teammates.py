@@ -11,12 +11,21 @@ import numpy as np
 
 from grid_navigation.planar import compose, inverse
 
-PLACED = ("touring", "done")   # the inspector's phases with a localized pose: a team mate counts from then
+DONE = "done"                   # the inspector's phase once its tour is over
+PLACED = ("touring", DONE)      # the inspector's phases with a localized pose: a team mate counts from then
 
 
 def robot_names(team):
     """The names of a team given as names or as the simulator's robots list ({name: ..., x: ...})."""
     return [entry["name"] if isinstance(entry, dict) else str(entry) for entry in team]
+
+
+def still_on_the_way(names, phases, heard, now, silence):
+    """The team mates of names whose tour is not over (phases: name -> the inspector's phase) and
+    that were heard (heard: name -> time of the last pose) within silence s of now. A robot that
+    has finished gives way while one is: it may stand where the others still have to pass. A
+    silent one has stopped (for good, or until its nodes come back)."""
+    return [name for name in names if phases.get(name) != DONE and now - heard.get(name, -float("inf")) <= silence]
 
 
 def body_centres(teammates, scan_pose, body_offset):

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from token_inspector.teammates import body_centres, cut_at_bodies, robot_names
+from token_inspector.teammates import body_centres, cut_at_bodies, robot_names, still_on_the_way
 
 # A 360-beam scan, one beam per degree from straight ahead, every beam 3 m to a wall.
 ANGLE_MIN, INCREMENT, RANGE_MIN = 0.0, math.radians(1.0), 0.12
@@ -51,3 +51,13 @@ def test_body_centres_are_taken_into_the_scans_frame():
 def test_a_team_is_named_by_names_or_by_the_simulators_robots_list():
     assert robot_names(["tb3_0", "tb3_1"]) == ["tb3_0", "tb3_1"]
     assert robot_names([{"name": "tb3_0", "x": 1.0}, {"name": "tb3_1", "x": 2.0}]) == ["tb3_0", "tb3_1"]
+
+
+def test_a_finished_robot_gives_way_while_a_mate_tours_on_and_is_heard_from():
+    names = ["tb3_1", "tb3_2", "tb3_3"]
+    phases = {"tb3_1": "touring", "tb3_2": "done", "tb3_3": "localizing"}
+    heard = {"tb3_1": 95.0, "tb3_2": 99.0, "tb3_3": 99.0}
+    assert still_on_the_way(names, phases, heard, 100.0, 10.0) == ["tb3_1", "tb3_3"]
+    # tb3_1 silent for longer than the silence: stopped, no more waiting for it; one never heard is not waited for.
+    assert still_on_the_way(names, phases, heard, 105.5, 10.0) == ["tb3_3"]
+    assert still_on_the_way(["tb3_4"], {}, {}, 0.0, 10.0) == []
