@@ -57,6 +57,7 @@ give_up_time: 300.0
 wall_following:
   wall_distance: 0.30         # m from the LiDAR to the left wall (phase 1: 0.20)
   detection_distance: 0.40    # m, a wall nearer than this is "the wall" (phase 1: 0.30)
+  min_wrap_distance: 0.20     # m, round a wall end it keeps the distance it has down to this (a narrow gap)
 align_tolerance: 0.15         # rad, TurnTowardsGoal is done within this of the goal's bearing
 goal_near: 0.5                # m, a goal this near, ahead and clear is driven to straight
 

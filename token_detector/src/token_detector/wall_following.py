@@ -18,7 +18,9 @@ nearest return towards the front (theta -> 0, turn right), a wall that ends
 leaves its end point abeam and then behind (theta > pi/2, turn left round it).
 Between two walls nearer than twice the wall distance (phase 2's 0.30 m in a
 0.40 m corridor) the law aims at the middle, and a wall ahead on the right
-turns the robot left (FollowWall).
+turns the robot left (FollowWall). Round a wall end the robot keeps the
+distance it has, down to min_wrap_distance, instead of widening its circle
+to the wall distance (TurnTowardsWall).
 
 The behaviours here have guards and commands only (token_detector.arbiter's
 lifecycle, with nothing to observe, start or stop).
@@ -55,6 +57,14 @@ class WallFollowingParams(object):
         linearly from zero at slow_distance. It starts inner corners early
         and gets the robot out of dead ends, where the side walls are nearer
         than the wall ahead.
+    min_wrap_distance: round a wall end (TurnTowardsWall) the robot circles
+        the end at the distance it has, between this and wall_distance. A
+        wall distance above it (phase 2's 0.30 m) widened the circle into
+        the far side of a gap narrower than twice the wall distance (lab
+        world: a 0.55 m gap beside a dead end, where phase 2's wall
+        localizer turned back, round and round, for the whole run);
+        phase 1's 0.20 m, this default, is the distance known to clear
+        wall ends.
     min_free_ahead, slow_free_ahead: forward speed also falls linearly from
         max_speed with percepts.free_ahead (the straight run left before the
         footprint touches a return) at slow_free_ahead to zero at
@@ -66,7 +76,7 @@ class WallFollowingParams(object):
 
     def __init__(self, wall_distance=0.20, detection_distance=0.30, max_speed=0.13,
                  stop_distance=0.19, slow_distance=0.40, k_distance=5.0, k_bearing=1.6,
-                 k_front=2.0, min_free_ahead=0.02, slow_free_ahead=0.20):
+                 k_front=2.0, min_wrap_distance=0.20, min_free_ahead=0.02, slow_free_ahead=0.20):
         if not 0.0 < wall_distance < detection_distance:
             raise ValueError("need 0 < wall_distance < detection_distance, got %r and %r"
                              % (wall_distance, detection_distance))
@@ -82,6 +92,7 @@ class WallFollowingParams(object):
         self.k_distance = float(k_distance)
         self.k_bearing = float(k_bearing)
         self.k_front = float(k_front)
+        self.min_wrap_distance = float(min_wrap_distance)
         self.min_free_ahead = float(min_free_ahead)
         self.slow_free_ahead = float(slow_free_ahead)
 
@@ -96,12 +107,15 @@ class WallFollowingParams(object):
         beside = abs(wall.bearing - math.pi / 2.0) < math.pi / 4.0
         return beside and wall.range + right < 2.0 * self.wall_distance
 
-    def steering(self, wall, right=math.inf):
+    def steering(self, wall, right=math.inf, wrapping=False):
         """The PD turn rate for a left-wall return (WallPoint) and the nearest range on the right:
-        in a narrow gap, towards its middle."""
+        in a narrow gap, towards its middle; wrapping round a wall end, never wider than the
+        distance the robot has (min_wrap_distance)."""
         # Far beyond the preferred distance the robot should curve in, not
         # spin: the distance error counts at most up to the detection range.
         target = min(self.wall_distance, 0.5 * (wall.range + right)) if self.narrow(wall, right) else self.wall_distance
+        if wrapping:
+            target = clamp(wall.range, min(self.min_wrap_distance, target), target)
         error = min(wall.range, self.detection_distance) - target
         return self.k_distance * error + self.k_bearing * (wall.bearing - math.pi / 2.0)
 
@@ -152,7 +166,8 @@ class TurnTowardsWall(Behaviour):
     def act(self, percepts):
         wall = percepts.left_wall
         linear = self.params.max_speed
-        return limit_command(linear, linear / wall.range + self.params.steering(wall, percepts.sectors["right"]))
+        return limit_command(linear, linear / wall.range + self.params.steering(wall, percepts.sectors["right"],
+                                                                                wrapping=True))
 
 
 class FollowWall(Behaviour):

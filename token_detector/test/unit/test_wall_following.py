@@ -181,3 +181,18 @@ def test_larger_wall_distance_for_phase_two():
     wide = WallFollowingParams(wall_distance=0.3, detection_distance=0.4)
     assert FollowWall(wide).act(straight_wall(0.3))[1] == pytest.approx(0.0, abs=1e-9)
     assert FollowWall(wide).act(straight_wall(0.2))[1] < 0.0
+
+
+def test_round_a_wall_end_the_circle_is_never_widened_beyond_the_distance_the_robot_has():
+    phase2 = WallFollowingParams(wall_distance=0.30, detection_distance=0.40)
+    end = WallPoint(0.22, math.pi / 2.0)    # a wall end abeam, nearer than phase 2's 0.30 m
+    assert phase2.steering(end) < 0.0, "along a wall the robot moves out to its distance"
+    assert phase2.steering(end, wrapping=True) == pytest.approx(0.0), "round an end it keeps 0.22 m"
+    assert phase2.steering(WallPoint(0.12, math.pi / 2.0), wrapping=True) < 0.0, "but not below 0.20 m"
+    assert phase2.steering(WallPoint(0.35, math.pi / 2.0), wrapping=True) > 0.0, "and it closes in from afar"
+    # Phase 1's wall distance is the least wrapping distance: its wall following is as before.
+    phase1 = WallFollowingParams()
+    for distance in (0.1, 0.15, 0.2, 0.25, 0.3):
+        for right in (math.inf, 0.2):
+            wall = WallPoint(distance, math.pi / 2.0 + 0.3)
+            assert phase1.steering(wall, right, wrapping=True) == phase1.steering(wall, right)

@@ -102,3 +102,14 @@ def test_the_wall_localizer_leaves_a_corner_with_walls_ahead_and_right():
                   lambda robot: math.hypot(robot.pose[0] - start[0], robot.pose[1] - start[1]) > 0.5, 40.0)
     assert robot.bumps == 0
     assert math.hypot(robot.pose[0] - start[0], robot.pose[1] - start[1]) > 0.5
+
+
+@pytest.mark.parametrize("start", [(3.87, 1.52, 0.0), (4.65, 1.47, 3.0), (4.4, 1.5, 3.1)])
+def test_the_wall_localizer_takes_a_gap_narrower_than_twice_its_wall_distance(start):
+    # Lab world: a corridor 0.56 m wide with a dead end west and a 0.55 m gap in its north wall.
+    # Widening its circle round the gap's wall end to 0.30 m took the robot to the gap's far
+    # side, where it turned back into the dead end, round and round (a benchmark run, 70 s, until
+    # amcl settled on a look-alike of that loop; from these starts for 60 s of 60 before).
+    robot = drive(load_world(LAB_WORLD), start, wall_localizer().step, lambda robot: robot.pose[1] > 1.95, 40.0)
+    assert robot.bumps == 0
+    assert robot.pose[1] > 1.95, "still in the corridor at %s" % (robot.pose,)
