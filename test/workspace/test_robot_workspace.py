@@ -1,4 +1,4 @@
-"""A robot workspace: layers 1 and 2 alone build, and all their Python loads without the rest.
+"""A robot workspace: layers 1 and 2 alone build, all their Python loads and their unit tests pass without the rest.
 
 On the robot's remote PC the simulator and the evaluation may be left out (CATKIN_IGNORE).
 Here a workspace of the other packages only is built on the underlay (or /opt/ros/noetic)
@@ -61,6 +61,18 @@ def test_layers_one_and_two_build_and_load_alone(robot_workspace):
     run = subprocess.run(
         ["bash", "-c", source + 'source devel/setup.bash && /usr/bin/python3 -c "$0" "$@"', script]
         + modules_to_import(),
+        cwd=str(workspace), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+        env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
+    assert run.returncode == 0, run.stdout[-3000:]
+
+
+def test_the_robot_packages_unit_tests_pass_in_the_robot_workspace(robot_workspace):
+    source, workspace = robot_workspace
+    tests = [os.path.join(ROOT, package, "test", "unit") for package in ROBOT_PACKAGES
+             if os.path.isdir(os.path.join(ROOT, package, "test", "unit"))]
+    run = subprocess.run(
+        ["bash", "-c", source + 'source devel/setup.bash && /usr/bin/python3 -m pytest -q -p no:cacheprovider "$@"',
+         "pytest"] + tests,
         cwd=str(workspace), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
         env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
     assert run.returncode == 0, run.stdout[-3000:]
