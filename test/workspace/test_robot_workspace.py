@@ -39,6 +39,14 @@ def modules_to_import():
     return sorted(names)
 
 
+def run_in(workspace, command, arguments=()):
+    """bash -c command in workspace, arguments as its $0, $1, ..., with /usr/bin and /bin alone on PATH
+    (the system interpreter, no venv); the completed run, output and errors together in stdout."""
+    return subprocess.run(["bash", "-c", command] + list(arguments), cwd=str(workspace), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, universal_newlines=True,
+                          env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
+
+
 @pytest.fixture(scope="module")
 def robot_workspace(tmp_path_factory):
     workspace = tmp_path_factory.mktemp("robot_ws")
@@ -47,10 +55,7 @@ def robot_workspace(tmp_path_factory):
         os.symlink(os.path.join(ROOT, package), str(workspace / "src" / package))
     underlay = next((path for path in UNDERLAYS if os.path.isfile(path)), None)
     source = "source %s && " % underlay if underlay else ""
-    build = subprocess.run(
-        ["bash", "-c", source + "catkin_make -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3"],
-        cwd=str(workspace), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
-        env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
+    build = run_in(workspace, source + "catkin_make -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3")
     assert build.returncode == 0, build.stdout[-3000:]
     return source, workspace
 
@@ -58,11 +63,8 @@ def robot_workspace(tmp_path_factory):
 def test_layers_one_and_two_build_and_load_alone(robot_workspace):
     source, workspace = robot_workspace
     script = "import importlib, sys\nfor name in sys.argv[1:]:\n    importlib.import_module(name)\n"
-    run = subprocess.run(
-        ["bash", "-c", source + 'source devel/setup.bash && /usr/bin/python3 -c "$0" "$@"', script]
-        + modules_to_import(),
-        cwd=str(workspace), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
-        env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
+    run = run_in(workspace, source + 'source devel/setup.bash && /usr/bin/python3 -c "$0" "$@"',
+                 [script] + modules_to_import())
     assert run.returncode == 0, run.stdout[-3000:]
 
 
@@ -70,9 +72,6 @@ def test_the_robot_packages_unit_tests_pass_in_the_robot_workspace(robot_workspa
     source, workspace = robot_workspace
     tests = [os.path.join(ROOT, package, "test", "unit") for package in ROBOT_PACKAGES
              if os.path.isdir(os.path.join(ROOT, package, "test", "unit"))]
-    run = subprocess.run(
-        ["bash", "-c", source + 'source devel/setup.bash && /usr/bin/python3 -m pytest -q -p no:cacheprovider "$@"',
-         "pytest"] + tests,
-        cwd=str(workspace), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
-        env={"HOME": os.environ.get("HOME", "/tmp"), "PATH": "/usr/bin:/bin"})
+    pytest = 'source devel/setup.bash && /usr/bin/python3 -m pytest -q -p no:cacheprovider "$@"'
+    run = run_in(workspace, source + pytest, ["pytest"] + tests)
     assert run.returncode == 0, run.stdout[-3000:]
