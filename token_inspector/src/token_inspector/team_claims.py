@@ -22,6 +22,7 @@ robot. The COORDINATIONS:
 import threading
 
 from token_inspector.schedule import NOTHING_FOUND, ScheduleError
+from token_inspector.teammates import heard_within
 
 APPROACHING, VISITED, RELEASED = 0, 1, 2    # TokenClaim's states
 COORDINATIONS = ("found", "claims", "central")
@@ -66,7 +67,7 @@ class TeamClaims(object):
 
     def live(self, now):
         """The robots heard from within ``lapse``."""
-        return [robot for robot, heard in self._heard.items() if now - heard <= self.lapse]
+        return heard_within(self._heard, now, self.lapse)
 
     def _live_claims(self, now):
         live = set(self.live(now))

@@ -20,12 +20,18 @@ def robot_names(team):
     return [entry["name"] if isinstance(entry, dict) else str(entry) for entry in team]
 
 
+def heard_within(heard, now, window):
+    """The robots of heard (name -> time of its latest sign of life) heard within window s of now."""
+    return [name for name, at in heard.items() if now - at <= window]
+
+
 def still_on_the_way(names, phases, heard, now, silence):
     """The team mates of names whose tour is not over (phases: name -> the inspector's phase) and
     that were heard (heard: name -> time of the last pose) within silence s of now. A robot that
     has finished gives way while one is: it may stand where the others still have to pass. A
     silent one has stopped (for good, or until its nodes come back)."""
-    return [name for name in names if phases.get(name) != DONE and now - heard.get(name, -float("inf")) <= silence]
+    live = set(heard_within(heard, now, silence))
+    return [name for name in names if phases.get(name) != DONE and name in live]
 
 
 def body_centres(teammates, scan_pose, body_offset):
