@@ -94,6 +94,12 @@ max_evidence_age: 1.0         # s; older poses and sightings judge no visit (lat
 # A visit by the base's pose alone needs the scan of its time to fit the map from that pose (this share
 # of its beams on the walls, as lost_agreement; 0: not checked): after a kidnap amcl's pose stood on a token.
 min_visit_agreement: 0.85
+# A visit by the base's pose alone (no Pixy sighting) counts after one turn on the spot, which ends
+# early when the Pixy sees the token (visit.LookAround): on phase 1's gmapping maps the pose and the
+# token's place together put the true base 5-7 cm off the token's centre, beside the paper.
+look_around:
+  speed: 1.0                  # rad/s (0: no turn, the base's pose alone makes the visit)
+  clearance: 0.15             # m from the token to the map's nearest wall, else no turn (the Burger sweeps 11 cm)
 pixy_signature: 1             # colour signature the token was trained as
 
 # LaserScan topic the wall followers (the localizer's and the runner's) drive on, if fresh; empty: the

@@ -4,7 +4,8 @@ The inspector's drive to a token as plain Python. Each control step,
 ``step`` reads the MoveBaseRunner's decision and the visit check and
 returns the orders the node carries out, in order:
 
-- ``(VISITED, evidence)``: the robot stands on the token (stop, end the goal);
+- ``(VISITED, evidence)``: the robot stands on the token (stop, end the goal); on
+  the base's pose alone it first turns once on the spot (visit.LookAround);
 - ``(UNREACHED,)``: ``give_up_time`` has passed since ``start`` without a
   visit (a moved wall may have shut the token off): report it and go on;
 - ``(RELOCALIZE,)``: the scans stopped fitting the map, localize again and
@@ -21,6 +22,7 @@ returns the orders the node carries out, in order:
 
 from token_inspector import runners
 from token_inspector.give_way import GO_ON, STAND
+from token_inspector.visit import LookAround
 
 VISITED, UNREACHED, RELOCALIZE, SEND_GOAL, END_GOAL, COMMAND, INFO, WARN, DEBUG = (
     "visited", "unreached", "relocalize", "send_goal", "end_goal", "command", "info", "warn", "debug")
@@ -54,14 +56,17 @@ class TokenApproach(object):
     """Drives to token ``name`` at ``goal`` through ``target`` (its approach point, approach_target).
 
     move_base_runner: a runners.MoveBaseRunner; wall_runner: a runners.WallFollowerRunner;
-    give_up_time: s from start to UNREACHED, localizing again included (0: never).
+    give_up_time: s from start to UNREACHED, localizing again included (0: never);
+    look_around: the visit.LookAround that makes sure of a visit by the base's pose.
     """
 
-    def __init__(self, move_base_runner, wall_runner, give_up_time=0.0):
+    def __init__(self, move_base_runner, wall_runner, give_up_time=0.0, look_around=None):
         self.move_base_runner = move_base_runner
         self.wall_runner = wall_runner
         self.give_up_time = float(give_up_time)
+        self.look = LookAround() if look_around is None else look_around
         self.name = self.goal = self.target = self.started = None
+        self.room = 0.0         # m from the token to the map's walls (0: unknown)
         self.notes = []         # log orders for the next step
         self.backup = False     # the wall follower drives from now on
         self.last = None        # the runner's previous decision
@@ -73,6 +78,7 @@ class TokenApproach(object):
         """Token name at goal (x, y) from time now (s); free_space as approach_target takes it."""
         self.target, note = approach_target(free_space, goal)
         self.name, self.goal, self.started = name, goal, now
+        self.room = 0.0 if free_space is None else free_space.clearance(*goal)
         self.notes = [] if note is None else [(INFO if self.target != goal else WARN, "token %d %s" % (name, note))]
         self.restart()
 
@@ -81,6 +87,7 @@ class TokenApproach(object):
         self.move_base_runner.start(self.target)
         self.backup, self.last = False, None
         self.giving_way, self.at_refuge = None, False
+        self.look.stop()
 
     def step(self, now, on_token, lost, percepts, blind=False, way=None):
         """The orders of this control step.
@@ -103,11 +110,16 @@ class TokenApproach(object):
                 return orders + [(COMMAND, 0.0, 0.0)]
             if not self.backup:
                 self.restart()
+        if self.look.turning:
+            return self._look_step(now, on_token, lost, percepts)
         runner = self.move_base_runner
         action = runner.step(now)
         evidence = on_token()
         if evidence is not None:
             runner.visited()
+            if evidence[0] == "base" and self.look.begin(evidence, self.room, percepts().pose, now):
+                return [(END_GOAL,), (INFO, "token %d: on it by the pose alone; one turn on the spot for "
+                                            "the Pixy" % self.name), (COMMAND, 0.0, self.look.speed)]
             return [(END_GOAL,), (VISITED, evidence)]
         if lost:
             return [(END_GOAL,), (RELOCALIZE,)]
@@ -139,6 +151,15 @@ class TokenApproach(object):
             self.backup = True
         self.last = action
         return orders
+
+    def _look_step(self, now, on_token, lost, percepts):
+        if lost:
+            self.look.stop()
+            return [(COMMAND, 0.0, 0.0), (RELOCALIZE,)]
+        evidence = self.look.step(on_token(), percepts().pose, now)
+        if evidence is None:
+            return [(COMMAND, 0.0, self.look.speed)]
+        return [(COMMAND, 0.0, 0.0), (VISITED, evidence)]
 
     def _give_way(self, action, answer, refuge, mate):
         runner = self.move_base_runner

@@ -75,6 +75,19 @@ class GeodesicMap(object):
             raise self._no_free_space(x, y)
         return point
 
+    def clearance(self, x, y, reach=0.3):
+        """Distance (m) from (x, y) to the nearest occupied or unknown cell of the map, at most reach."""
+        row, col = self._map_cell(x, y)
+        n = int(math.ceil(reach / self.resolution))
+        top, left = max(row - n, 0), max(col - n, 0)
+        rows, cols = np.nonzero(self.obstacles[top:row + n + 1, left:col + n + 1])
+        if len(rows) == 0:
+            return float(reach)
+        # To the nearest cell's centre, less half a cell: a wall face may lie anywhere in its cell.
+        xs = self._map_origin[0] + (cols + left + 0.5) * self.resolution
+        ys = self._map_origin[1] + (rows + top + 0.5) * self.resolution
+        return float(min(reach, max(0.0, np.hypot(xs - x, ys - y).min() - 0.5 * self.resolution)))
+
     def _map_cell(self, x, y):
         return (int(math.floor((y - self._map_origin[1]) / self.resolution)),
                 int(math.floor((x - self._map_origin[0]) / self.resolution)))

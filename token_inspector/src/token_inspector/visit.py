@@ -32,6 +32,7 @@ token at that time, however late the inspector learns it.
 import math
 from collections import deque
 
+from grid_navigation.planar import normalize_angle
 from token_detector.pixy_detector import PIXY_FORWARD
 from token_detector.pose_history import PoseHistory
 
@@ -41,6 +42,10 @@ MAX_POSE_AGE = 0.2       # s; at 2.84 rad/s an older pose's Pixy view point is 5
 MAX_EVIDENCE_AGE = 1.0   # s; a pose stamped before this tells nothing new of where the robot is
 MIN_AGREEMENT = 0.85     # the inspector's lost_agreement: below it, the pose is taken for wrong
 SIGHTINGS_KEPT = 100     # the Pixy's 50 Hz messages over two seconds
+LOOK_SPEED = 1.0         # rad/s, turning on the spot over a token reached by the base's pose
+# m from the token to the map's nearest wall for that turn: the Burger's body sweeps 11 cm round
+# base_footprint, which stands up to token_extent off the token.
+LOOK_CLEARANCE = 0.15
 
 
 def pixy_point(pose, forward=PIXY_FORWARD):
@@ -123,6 +128,67 @@ class VisitCheck(object):
 
     def visited(self, pose, token_xy, pixy_on_token, pose_age=0.0):
         return self.reason(pose, token_xy, pixy_on_token, pose_age) is not None
+
+
+class LookAround(object):
+    """A visit by the base's pose alone, made sure of by one turn on the spot with the Pixy watching.
+
+    The base check rests on two estimates, each a few cm off: the localized
+    pose and where phase 1 put the token. On phase 1's gmapping maps the two
+    together put the true base 5-7 cm from the token's centre, beside the
+    paper, while the pose put it within token_extent of it (bench_phase2 on
+    random:6, 2 of 4 base visits in a run). Turning on the spot, the Pixy's
+    view sweeps a ring round the base (its near edge PIXY_FORWARD less 2 cm
+    out): a token centred 2-16 cm from the base passes under it, one nearer
+    is under the base. So the turn ends at the first sighting that makes the
+    visit (VisitCheck's Pixy test, which looks at the goal alone), and after
+    a whole turn without one the base's evidence stands (the token is under
+    the base, or the Pixy is not there). Where the map has a wall nearer the
+    token than clearance there is no room to turn: the base's evidence
+    stands at once.
+
+    speed: rad/s of the turn (0: no turn); clearance: m, see LOOK_CLEARANCE.
+    """
+
+    def __init__(self, speed=LOOK_SPEED, clearance=LOOK_CLEARANCE):
+        self.speed, self.clearance = float(speed), float(clearance)
+        self.base = None        # the base's evidence while turning
+        self.turned = 0.0
+        self.last_yaw = self.until = None
+
+    @property
+    def turning(self):
+        return self.base is not None
+
+    def begin(self, evidence, room, pose, now):
+        """Turn from time now (s) on a base visit's evidence, the token room (m) from the map's walls:
+        False when there is no room (or no turn is wanted); the evidence stands then."""
+        if self.speed <= 0.0 or room < self.clearance:
+            return False
+        # Time for two turns: wheels that slip or stall must not keep the robot turning for ever.
+        self.base, self.turned, self.until = evidence, 0.0, now + 4.0 * math.pi / self.speed
+        self.last_yaw = None if pose is None else pose[2]
+        return True
+
+    def step(self, evidence, pose, now):
+        """The visit's evidence once the turn is done, else None (turn on at speed).
+
+        evidence: the visit check's verdict now, of which a Pixy sighting ends the turn;
+        pose: the robot's (x, y, yaw), None while unknown.
+        """
+        if evidence is None or evidence[0] != "pixy":
+            if pose is not None:
+                if self.last_yaw is not None:
+                    self.turned += abs(normalize_angle(pose[2] - self.last_yaw))
+                self.last_yaw = pose[2]
+            if self.turned < 2.0 * math.pi and now < self.until:
+                return None
+            evidence = self.base
+        self.stop()
+        return evidence
+
+    def stop(self):
+        self.base = None
 
 
 class Evidence(object):

@@ -1,6 +1,8 @@
 """TokenApproach: the orders of each control step on the way onto a token."""
 import math
 
+import numpy as np
+
 from token_detector.percepts import Percepts, WallPoint
 from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, INFO, RELOCALIZE, SEND_GOAL, UNREACHED, VISITED,
                                       WARN, Standby, TokenApproach, approach_target)
@@ -16,10 +18,23 @@ def beside_a_wall():
 
 
 class Beside(object):
-    """A GeodesicMap's approach_point that puts every token's target at TARGET."""
+    """A GeodesicMap that puts every token's target at TARGET, beside it: the token is near a wall."""
 
     def approach_point(self, x, y):
         return TARGET
+
+    def clearance(self, x, y):
+        return 0.1
+
+
+class Open(object):
+    """A GeodesicMap with room all round every token."""
+
+    def approach_point(self, x, y):
+        return (x, y)
+
+    def clearance(self, x, y):
+        return 0.3
 
 
 def started(max_failures=3, recovery_time=12.0, give_up_time=0.0, progress_time=30.0):
@@ -129,6 +144,45 @@ def test_move_base_done_short_of_the_token_is_a_failure():
     assert kinds(orders) == [END_GOAL, WARN] and approach.move_base_runner.failures == 1
 
 
+def test_a_visit_by_the_base_alone_counts_after_one_turn_on_the_spot():
+    approach = TokenApproach(MoveBaseRunner(), WallFollowerRunner())
+    approach.start(4, GOAL, Open(), 0.0)
+    driving(approach)
+    yaw = [0.0]
+    turning = lambda: Percepts(pose=GOAL + (yaw[0],))     # noqa: E731
+    orders = approach.step(0.1, lambda: ("base", 0.1), False, turning)
+    assert kinds(orders) == [END_GOAL, INFO, COMMAND] and orders[-1] == (COMMAND, 0.0, 1.0)
+    for now in np.arange(0.2, 6.2, 0.1):
+        yaw[0] = now - 0.1
+        assert approach.step(now, lambda: ("base", now), False, turning) == [(COMMAND, 0.0, 1.0)]
+    yaw[0] = 2 * math.pi + 0.05
+    assert approach.step(6.5, lambda: ("base", 6.5), False, turning) == [(COMMAND, 0.0, 0.0),
+                                                                         (VISITED, ("base", 0.1))]
+
+
+def test_a_pixy_sighting_in_the_turn_makes_the_visit_and_a_lost_pose_ends_the_turn():
+    approach = TokenApproach(MoveBaseRunner(), WallFollowerRunner())
+    approach.start(4, GOAL, Open(), 0.0)
+    driving(approach)
+    step(approach, 0.1, on_token=("base", 0.1))
+    assert step(approach, 0.2, on_token=None) == [(COMMAND, 0.0, 1.0)]
+    assert step(approach, 0.3, on_token=("pixy", 0.28)) == [(COMMAND, 0.0, 0.0), (VISITED, ("pixy", 0.28))]
+    approach.start(5, GOAL, Open(), 1.0)
+    driving(approach)
+    step(approach, 1.1, on_token=("base", 1.1))
+    assert step(approach, 1.2, lost=True) == [(COMMAND, 0.0, 0.0), (RELOCALIZE,)]
+    approach.restart()
+    assert (SEND_GOAL, GOAL) in step(approach, 1.3, on_token=None)
+
+
+def test_a_base_visit_beside_a_wall_or_without_a_map_counts_at_once():
+    for free_space in (Beside(), None):
+        approach = TokenApproach(MoveBaseRunner(), WallFollowerRunner())
+        approach.start(4, GOAL, free_space, 0.0)
+        driving(approach)
+        assert step(approach, 0.1, on_token=("base", 0.1)) == [(END_GOAL,), (VISITED, ("base", 0.1))]
+
+
 class FreeSpace(object):
     """A GeodesicMap's approach_point: free to the right of x = 1, nothing within reach left of x = 0."""
 
@@ -136,6 +190,9 @@ class FreeSpace(object):
         if x < 0.0:
             raise ValueError("(%.2f, %.2f) has no free space within 0.25 m" % (x, y))
         return (x, y) if x >= 1.0 else (1.025, y)
+
+    def clearance(self, x, y):
+        return 0.3
 
 
 def test_the_target_is_the_token_unless_it_lies_too_close_to_a_wall():

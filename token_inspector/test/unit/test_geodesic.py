@@ -92,6 +92,16 @@ def test_approach_point_of_a_point_in_the_inscribed_band_is_the_nearest_free_cel
         GeodesicMap(occupancy, RES, (0.0, 0.0, 0.0)).approach_point(*centre(1, 20))
 
 
+def test_clearance_is_the_distance_to_the_nearest_wall_face_up_to_reach():
+    geodesic = GeodesicMap(room(), RES, (0.0, 0.0, 0.0))
+    # The bottom wall's cells end at y = 0.05: a point 0.30 up has 0.25 m; the top wall's begin at
+    # y = 1.95, 0.925 m above the room's middle, out of the default reach.
+    assert geodesic.clearance(1.025, 0.30) == pytest.approx(0.25)
+    assert geodesic.clearance(1.025, 1.025) == 0.3
+    assert geodesic.clearance(1.025, 1.025, reach=1.0) == pytest.approx(0.925)
+    assert geodesic.clearance(*centre(0, 10)) == 0.0
+
+
 def test_map_message_gives_the_same_free_space():
     class Message(object):
         class info(object):

@@ -1,8 +1,10 @@
 """A token is visited only when the robot stands on it."""
 import math
 
+import pytest
+
 from token_detector.pose_history import PoseHistory
-from token_inspector.visit import Evidence, VisitCheck, base_on_token, pixy_point
+from token_inspector.visit import Evidence, LookAround, VisitCheck, base_on_token, pixy_point
 
 
 def test_pixy_point_is_ahead_of_the_base():
@@ -116,3 +118,44 @@ def test_a_base_visit_needs_the_scan_of_its_time_to_fit_the_map():
     evidence.add_pose("pose_tf", 7.0, (1.0, 1.0, 0.0))     # no scan of that time: unknown
     assert evidence.judge(check, (1.0, 1.0), 7.1) is None
     assert evidence.judge(VisitCheck(min_agreement=0.0), (1.0, 1.0), 7.1) == ("base", 7.0)
+
+
+def turn(look, sightings=(), speed=1.0, dt=0.1, until=30.0):
+    """Steps a begun LookAround at 10 Hz with the robot turning at speed (rad/s): (evidence, time) at its end.
+
+    sightings: (from, to) times (s) the visit check sees the goal with the Pixy then.
+    """
+    now = 0.0
+    while now < until:
+        now += dt
+        seen = any(start <= now <= end for start, end in sightings)
+        done = look.step(("pixy", round(now, 3)) if seen else ("base", 0.0), (1.0, 1.0, speed * now), now)
+        if done is not None:
+            return done, now
+    raise AssertionError("still turning after %.0f s" % until)
+
+
+def test_a_base_visit_stands_after_one_whole_turn_without_a_sighting():
+    look = LookAround(speed=1.0)
+    assert look.begin(("base", 0.0), 0.3, (1.0, 1.0, 0.0), 0.0) and look.turning
+    evidence, now = turn(look)
+    assert evidence == ("base", 0.0) and 2 * math.pi <= now < 2 * math.pi + 0.2 and not look.turning
+
+
+def test_a_sighting_in_the_turn_ends_it_with_the_pixy_evidence():
+    look = LookAround()
+    look.begin(("base", 0.0), 0.3, (1.0, 1.0, 0.0), 0.0)
+    evidence, now = turn(look, sightings=[(2.0, 3.0)])
+    assert evidence == ("pixy", 2.0) and not look.turning
+
+
+def test_no_turn_near_a_wall_or_at_speed_zero():
+    assert not LookAround(clearance=0.15).begin(("base", 0.0), 0.12, (1.0, 1.0, 0.0), 0.0)
+    assert not LookAround(speed=0.0).begin(("base", 0.0), 0.3, (1.0, 1.0, 0.0), 0.0)
+
+
+def test_a_robot_that_does_not_turn_stops_trying_after_two_turns_time():
+    look = LookAround(speed=1.0)
+    look.begin(("base", 0.0), 0.3, (1.0, 1.0, 0.0), 0.0)
+    evidence, now = turn(look, speed=0.0)       # the wheels stall: the yaw stays
+    assert evidence == ("base", 0.0) and now == pytest.approx(4 * math.pi, abs=0.1)
