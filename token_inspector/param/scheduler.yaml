@@ -19,3 +19,6 @@ team_planner: /team/next_goal
 claim_lapse: 10.0
 claim_period: 1.0
 claim_settle: 1.0
+# The robot's inspector's phase topic: while no inspector publishes it (died, not restarted), the
+# scheduler stops repeating, its claim released, so the team takes the robot for stopped.
+inspector_phase: inspector/phase

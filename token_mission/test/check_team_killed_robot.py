@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Rostest: a robot of a team switched off mid-tour has its tokens visited by the others
-(team_killed_robot.test, ~coordination claims or central).
+(team_killed_robot.test, ~coordination claims or central; ~kill robot: all its nodes, inspector:
+its inspector alone, its scheduler and navigation left running).
 
 In the world headon (two rooms and a corridor between them, two tokens in each room, each
 0.85 m or more from the corridor's mouth) tb3_0 starts in the west room and tb3_1 in the east
@@ -12,11 +13,13 @@ off the corridor's mouth, its nodes are stopped for good and it stands there, on
 the token it visited (a robot switched off where the others can pass it: measured, one
 killed 0.55 m from the mouth on its way kept the other out of the room). Checks, beyond
 team_phase2's for the robots left (each prints Finished): tb3_1 was killed, and every token
-is visited once by the team, the one tb3_1 was driving to by another.
+is visited once by the team, the one tb3_1 was driving to by another. With its inspector
+alone killed, tb3_1's scheduler lives on and must not keep claiming that token.
 """
 import math
 import sys
 
+import rosnode
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
@@ -53,7 +56,11 @@ class TeamKilledRobot(TeamPhase2):
             return
         x, y, _ = record.truth[-1][1]
         if x > EAST_ROOM_X and math.hypot(x - MOUTH[0], y - MOUTH[1]) > MOUTH_CLEARANCE:
-            self.launches[KILLED].shutdown()
+            if rospy.get_param("~kill", "robot") == "inspector":
+                _, failed = rosnode.kill_nodes(["/%s/inspector" % KILLED])
+                self.assertEqual(failed, [], "could not kill %s's inspector" % KILLED)
+            else:
+                self.launches[KILLED].shutdown()
             rospy.Publisher("/%s/cmd_vel" % KILLED, Twist, queue_size=1, latch=True).publish(Twist())
             self.killed_at = now
             print("killed %s at %.1f s at (%.2f, %.2f) after its visits %s" % (KILLED, now, x, y, record.visited))

@@ -358,11 +358,15 @@ def team_schedule(scheduler, node):
         claim = TokenClaim(robot=robot, token=token, state=state)
         claim.header.stamp = rospy.Time.from_sec(since)
         publisher.publish(claim)
+    # The inspector is running while its (latched) phase publisher is connected: a killed node's
+    # connection drops, and a restarted one connects again.
+    inspector = rospy.Subscriber(rospy.get_param("~inspector_phase", "inspector/phase"), String, lambda _: None)
     team = TeamSchedule(scheduler, TeamClaims(robot, rospy.get_param("~claim_lapse", 10.0)), say, rospy.get_time,
                         rospy.sleep, settle=rospy.get_param("~claim_settle", 1.0), wait=period,
                         running=lambda: not rospy.is_shutdown(), coordination=coordination,
                         assign=functools.partial(planner_client, rospy.get_param("~team_planner", "/team/next_goal"),
-                                                 robot, node))
+                                                 robot, node),
+                        inspector_alive=lambda: inspector.get_num_connections() > 0)
     rospy.Subscriber(topic, TokenClaim, lambda claim: team.hear(claim.robot, claim.token, claim.state,
                                                                 claim.header.stamp.to_sec()), queue_size=50)
     rospy.Timer(rospy.Duration(period), lambda _: team.repeat())
@@ -445,6 +449,9 @@ class MoveBaseClient(object):
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         logging.getLogger("rosout").addFilter(ActionlibSendRaceFilter())
         self.seq = 0
+        # move_base drives on to a goal whose client has gone: a stopped inspector's robot would
+        # go and stand on the token it was after, where no team mate can visit it.
+        rospy.on_shutdown(self.cancel)
 
     def wait_for_server(self):
         while not self.client.wait_for_server(rospy.Duration(SERVICE_RETRY)):

@@ -97,13 +97,14 @@ class TeamSchedule(object):
     after a claim, s between looks while there is no token for this robot;
     running() False ends a wait (shutdown); assign(id_found), for
     ``central``: the planner's next token for this robot (a name, WAIT, or
-    None when the team is done). The methods may be called from several
+    None when the team is done); inspector_alive(): is this robot's inspector
+    running (``repeat`` says nothing while not). The methods may be called from several
     threads: they take one lock, which next_goal lets go of while it
     listens or waits.
     """
 
     def __init__(self, scheduler, claims, say, clock, sleep, settle=1.0, wait=1.0, running=lambda: True,
-                 coordination="claims", assign=None):
+                 coordination="claims", assign=None, inspector_alive=lambda: True):
         if coordination not in COORDINATIONS:
             raise ValueError("unknown coordination %r (use one of %s)" % (coordination, ", ".join(COORDINATIONS)))
         if coordination == "central" and assign is None:
@@ -116,6 +117,7 @@ class TeamSchedule(object):
         self.wait = float(wait)
         self.running = running
         self.assign = assign
+        self.inspector_alive = inspector_alive
         self._choose = {"found": self._own_choice, "claims": self._claimed_choice,
                         "central": self._assigned}[coordination]
         self.claim = None           # (token, since) this robot holds
@@ -188,8 +190,17 @@ class TeamSchedule(object):
 
     def repeat(self):
         """Say the held claim and this robot's visits again: the heartbeat that keeps the claim
-        from lapsing, and tells a robot that started late which tokens are done."""
+        from lapsing, and tells a robot that started late which tokens are done.
+
+        Not while this robot's inspector is gone (it died and was not started again): the claim
+        is released, and the silence after it makes the team take this robot for stopped (the
+        claims' lapse, the planner's lost robot). A heartbeat for a dead inspector held its token
+        for ever. A restarted inspector asks for its next token anew.
+        """
         with self._lock:
+            if not self.inspector_alive():
+                self._release()
+                return
             for token in self.visits:
                 self.say(token, VISITED, self.clock())
             if self.claim is not None:

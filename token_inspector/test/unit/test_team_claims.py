@@ -155,3 +155,19 @@ def test_central_takes_the_planners_token_and_waits_while_it_has_none():
     assert team.time == 2 * schedule.wait
     assert team.said == [('tb3_0', 3, VISITED), ('tb3_0', 4, APPROACHING)] and schedule.claim[0] == 4
     assert schedule.next_goal(lambda: (4.0, 0.0), 4) is None
+
+
+def test_without_its_inspector_a_robot_releases_its_claim_and_falls_silent():
+    team = Team(['tb3_0', 'tb3_1'])
+    alive = [True]
+    team.schedules['tb3_0'].inspector_alive = lambda: alive[0]
+    team.schedules['tb3_0'].next_goal(lambda: (0.0, 0.0), -1)
+    team.schedules['tb3_0'].next_goal(lambda: (1.0, 0.0), 1)     # visited 1, holds 2
+    alive[0] = False            # its inspector dies; the scheduler lives on
+    said = len(team.said)
+    team.schedules['tb3_0'].repeat()
+    team.schedules['tb3_0'].repeat()
+    assert team.said[said:] == [('tb3_0', 2, RELEASED)]
+    assert team.schedules['tb3_1'].next_goal(lambda: (2.0, 0.0), -1).name == 2     # at once, no lapse
+    team.time += LAPSE + 1.0
+    assert 'tb3_0' not in team.schedules['tb3_1'].claims.live(team.time)
