@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Two robots' scheduler_servers on one token file, sharing the tokens by claims.
 
-Each runs in its robot's namespace (tb3_0, tb3_1) with a fake pose_tf there
-and one pathfinder for both. The robots ask for goals at the same time, each
+Each runs in its robot's namespace (tb3_0, tb3_1) with a fake pose_tf there,
+a fake inspector's phase (a scheduler claims nothing while no inspector
+publishes it) and one pathfinder for both. The robots ask for goals at the same time, each
 goes to its token and asks again: every token is handed out once, both work,
 and the token file ends with every token found. Then a robot is killed on its
 way (no word from it any more): once its claim lapses, the other robot's
@@ -19,6 +20,7 @@ import unittest
 import rospy
 import rostest
 from nav_msgs.srv import GetPlan
+from std_msgs.msg import String
 from token_inspector.srv import GimmeGoal
 
 from check_scheduler import TIMEOUT, FakePose, SchedulerAndPathfinder, lab_tokens, start_node, stop
@@ -42,6 +44,10 @@ class TeamScheduler(unittest.TestCase):
         cls.poses = dict((robot, FakePose("/%s/pose_tf" % robot, cls.positions[name]))
                          for robot, name in zip(ROBOTS, (names[0], names[-1])))
         cls.schedulers = {}
+        cls.inspectors = dict((robot, rospy.Publisher("/%s/inspector/phase" % robot, String, queue_size=1, latch=True))
+                              for robot in ROBOTS)
+        for phase in cls.inspectors.values():
+            phase.publish("touring")
 
     @classmethod
     def fresh_token_file(cls):

@@ -155,6 +155,9 @@ class TeamSchedule(object):
         while self.running():
             if not self.scheduler.remaining():
                 return None
+            if not self.inspector_alive():
+                self._pause(self.wait)      # claim nothing for an inspector that has gone
+                continue
             order = self.scheduler.plan(robot_xy(), leave=self.claims.taken(self.clock()) | passed_over)
             if not order:
                 passed_over.clear()     # held ones may have lapsed or been visited meanwhile
@@ -163,6 +166,8 @@ class TeamSchedule(object):
             goal = order[0]
             self._hold(goal.name)
             self._pause(self.settle)
+            if self.claim is None:
+                continue        # repeat() released it meanwhile: the inspector has gone
             if not self.claims.outranked(goal.name, self.claim[1], self.clock()):
                 return goal
             self._release()

@@ -171,3 +171,36 @@ def test_without_its_inspector_a_robot_releases_its_claim_and_falls_silent():
     assert team.schedules['tb3_1'].next_goal(lambda: (2.0, 0.0), -1).name == 2     # at once, no lapse
     team.time += LAPSE + 1.0
     assert 'tb3_0' not in team.schedules['tb3_1'].claims.live(team.time)
+
+
+def test_a_robot_whose_inspector_has_gone_claims_nothing_until_it_is_back():
+    team = Team(['tb3_0', 'tb3_1'])
+    alive = [False]
+    schedule = team.schedules['tb3_0']
+    schedule.inspector_alive = lambda: alive[0]
+    real_sleep = team.sleep
+
+    def sleep(seconds):         # the inspector is back after 3 s
+        real_sleep(seconds)
+        alive[0] = team.time >= 3.0
+    schedule._sleep = sleep
+    assert schedule.next_goal(lambda: (0.0, 0.0), -1).name == 1 and team.time >= 3.0
+    assert [said for said in team.said if said[2] != RELEASED] == [('tb3_0', 1, APPROACHING)]
+
+
+def test_a_claim_released_while_it_settles_is_not_handed_out():
+    team = Team(['tb3_0'])
+    alive = [True]
+    schedule = team.schedules['tb3_0']
+    schedule.inspector_alive = lambda: alive[0]
+    real_sleep = team.sleep
+
+    def sleep(seconds):         # the inspector goes during the first settle, and is back at t = 5
+        if team.time == 0.0:
+            alive[0] = False
+            schedule.repeat()
+        real_sleep(seconds)
+        alive[0] = alive[0] or team.time >= 5.0
+    schedule._sleep = sleep
+    assert schedule.next_goal(lambda: (0.0, 0.0), -1).name == 1 and team.time >= 5.0
+    assert team.said == [('tb3_0', 1, APPROACHING), ('tb3_0', 1, RELEASED), ('tb3_0', 1, APPROACHING)]
