@@ -2,11 +2,14 @@
 """Rostest: two robots of a team meet head-on in a corridor one robot wide (team_headon.test).
 
 tb3_0 starts in the west room of the world headon and its only token lies in the east room,
-tb3_1 the other way round: each robot has its own token file (~token_files) and no claims,
-and the corridor is the only way. The robot that localizes first stands (the simulator
-stalls its wheels) until the other has localized too, so the two drive into the corridor
-from its two ends. Checks, beyond team_phase2's (each prints Finished, each token visited
-once by the robot on it, no contact with a wall or each other): one robot gave way.
+tb3_1 the other way round: each robot has its own token file (~token_files), and the corridor
+is the only way. Until both have localized, this test holds both tokens with claims of its own
+(made at time 0, they go before any robot's), so the robot that localizes first waits for its
+token, standing; once both have, it releases them and the two drive into the corridor from its
+two ends. (It stalled the first robot's wheels before: at 0185b07 in CI tb3_1 stood 22.6 s so,
+its first move_base try failed for no progress, it wall-followed for 12 s, and tb3_0 was
+through the corridor before it came.) Checks, beyond team_phase2's (each prints Finished, each
+token visited once by the robot on it, no contact with a wall or each other): one robot gave way.
 """
 import os
 import shutil
@@ -20,7 +23,10 @@ from std_msgs.msg import String
 from check_team_phase2 import TeamPhase2
 from labyrinth_sim.world_loaders import load_world
 from map_files.token_file import read_tokens
+from token_inspector.msg import TokenClaim
 from token_inspector.teammates import PLACED
+
+CLAIMS = "/team/claims"
 
 
 class TeamHeadOn(TeamPhase2):
@@ -32,7 +38,7 @@ class TeamHeadOn(TeamPhase2):
         return copies
 
     def team_claims(self):
-        return ""
+        return CLAIMS
 
     def true_tokens(self):
         """The world's tokens that are in the robots' token files."""
@@ -42,6 +48,8 @@ class TeamHeadOn(TeamPhase2):
     def setUp(self):
         super(TeamHeadOn, self).setUp()
         self.phases, self.gave_way = {}, []
+        self.claims, self.held = rospy.Publisher(CLAIMS, TokenClaim, queue_size=10), True
+        self.tokens = sorted(token.name for path in self.token_files.values() for token in read_tokens(path))
         for name in self.names:
             rospy.Subscriber("/%s/inspector/phase" % name, String,
                              lambda msg, name=name: self.phases.__setitem__(name, msg.data))
@@ -49,10 +57,13 @@ class TeamHeadOn(TeamPhase2):
             (msg.name, msg.msg)), queue_size=200)
 
     def during(self, now, records):
-        placed = [name for name in self.names if self.phases.get(name) in PLACED]
-        if len(placed) < len(self.names):
-            for name in placed:
-                self.stall(name)
+        self.held = self.held and any(self.phases.get(name) not in PLACED for name in self.names)
+        for token in self.tokens:
+            # One holder per token (a robot holds one claim), repeated within the claims' lapse.
+            claim = TokenClaim(robot="test_hold_%d" % token, token=token,
+                               state=TokenClaim.APPROACHING if self.held else TokenClaim.RELEASED)
+            claim.header.stamp = rospy.Time(0)
+            self.claims.publish(claim)
 
     def test_team_phase2(self):
         super(TeamHeadOn, self).test_team_phase2()
