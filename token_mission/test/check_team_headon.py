@@ -57,7 +57,9 @@ class TeamHeadOn(TeamPhase2):
             (msg.name, msg.msg)), queue_size=200)
 
     def during(self, now, records):
-        self.held = self.held and any(self.phases.get(name) not in PLACED for name in self.names)
+        if not self.held:
+            return      # released once: the holders fall silent
+        self.held = any(self.phases.get(name) not in PLACED for name in self.names)
         for token in self.tokens:
             # One holder per token (a robot holds one claim), repeated within the claims' lapse.
             claim = TokenClaim(robot="test_hold_%d" % token, token=token,
