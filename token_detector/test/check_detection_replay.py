@@ -36,7 +36,7 @@ from std_srvs.srv import SetBool
 from pixy_msgs.msg import PixyData
 from token_detector.pixy_detector import PixycamDetector, block_offset, blocks_of
 from token_detector.raspicam_detector import (GroundProjection, RaspicamDetector, decode_jpeg,
-                                              red_blobs, red_mask)
+                                              colour_blobs, colour_mask)
 
 PACKAGE_DIR = rospkg.RosPack().get_path("token_detector")
 FIXTURE = os.path.join(PACKAGE_DIR, "test", "fixtures", "detection_drive")
@@ -260,7 +260,7 @@ class DetectionReplayTest(unittest.TestCase):
             self.assertEqual((msg.encoding, msg.width, msg.height, msg.step), ("bgr8", 410, 308, 1230))
             drawn = bgr_of(msg)
             detector = self.camera_detector
-            blobs = red_blobs(red_mask(image, detector.ranges, detector.kernel_size), detector.min_area)
+            blobs = colour_blobs(colour_mask(image, detector.ranges, detector.kernel_size), detector.min_area)
             if not blobs:
                 self.assertTrue(np.array_equal(drawn, image), "frame %.2f s changed" % frame["stamp"])
             markers = marker_pixels(drawn)

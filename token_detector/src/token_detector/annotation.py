@@ -6,7 +6,7 @@ sensor_msgs/Image), so that the drawing is tested without a running node.
 import cv2
 import numpy as np
 
-from token_detector.raspicam_detector import red_blobs, red_mask
+from token_detector.raspicam_detector import colour_blobs, colour_mask
 
 BLOB_BGR = (0, 255, 255)        # yellow: everything the red mask keeps
 DETECTION_BGR = (0, 255, 0)     # green: a detection's floor point, drawn back into the image
@@ -39,7 +39,7 @@ def floor_to_pixel(projection, x, y):
 def annotate(image, detector):
     """A copy of a BGR frame with the detector's blobs and detections drawn on it."""
     annotated = image.copy()
-    blobs = red_blobs(red_mask(image, detector.ranges, detector.kernel_size), detector.min_area)
+    blobs = colour_blobs(colour_mask(image, detector.ranges, detector.kernel_size), detector.min_area)
     cv2.drawContours(annotated, [blob.reshape(-1, 1, 2) for blob in blobs], -1, BLOB_BGR, 1)
     for detection in detector.detect(image):
         u, v = floor_to_pixel(detector.projection, detection.x, detection.y)

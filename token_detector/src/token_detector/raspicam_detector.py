@@ -52,8 +52,8 @@ def decode_jpeg(data):
     return image
 
 
-def red_mask(image, ranges=RED_RANGES, kernel_size=MORPHOLOGY_KERNEL):
-    """uint8 mask (255 = red) of a BGR image, opened then closed."""
+def colour_mask(image, ranges=RED_RANGES, kernel_size=MORPHOLOGY_KERNEL):
+    """uint8 mask (255: the pixel's HSV lies in one of ranges, red by default) of a BGR image, opened then closed."""
     hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
     mask = np.zeros(hsv.shape[:2], dtype=np.uint8)
     for low, high in ranges:
@@ -63,7 +63,7 @@ def red_mask(image, ranges=RED_RANGES, kernel_size=MORPHOLOGY_KERNEL):
     return cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
 
 
-def red_blobs(mask, min_area=MIN_AREA):
+def colour_blobs(mask, min_area=MIN_AREA):
     """Outer contours ((N, 2) int pixel arrays) of mask blobs of at least min_area."""
     contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     return [contour.reshape(-1, 2) for contour in contours if cv2.contourArea(contour) >= min_area]
@@ -145,7 +145,7 @@ class RaspicamDetector(object):
     def detect(self, image):
         """Detections in a BGR image."""
         detections = []
-        for contour in red_blobs(red_mask(image, self.ranges, self.kernel_size), self.min_area):
+        for contour in colour_blobs(colour_mask(image, self.ranges, self.kernel_size), self.min_area):
             floor = self.projection.to_ground(contour)
             if np.isnan(floor).any():
                 continue

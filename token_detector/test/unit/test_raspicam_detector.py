@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from token_detector.raspicam_detector import (GroundProjection, RaspicamDetector, load_grid, polygon_centroid,
-                                              red_blobs, red_mask)
+                                              colour_blobs, colour_mask)
 
 
 GRID_CSV = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config",
@@ -46,11 +46,11 @@ def test_red_mask_takes_both_ends_of_the_hue_circle():
     image[10:30, 10:30] = (30, 30, 200)     # hue ~0: low end
     image[10:30, 50:70] = (90, 30, 200)     # hue ~173: high end
     image[40:42, 40:42] = (30, 30, 200)     # a speck: removed by the opening
-    mask = red_mask(image)
+    mask = colour_mask(image)
     assert mask[20, 20] == 255 and mask[20, 60] == 255
     assert mask[41, 41] == 0
     assert mask[50, 80] == 0
-    assert len(red_blobs(mask)) == 2
+    assert len(colour_blobs(mask)) == 2
 
 
 def test_polygon_centroid_of_a_square_and_a_triangle():
