@@ -7,6 +7,7 @@
   <arg name="odom_noise_std" default="0.002" doc="Odometry drift: wheel travel noise, metres per square root of metre rolled"/>
   <arg name="lighting" default="0.0" doc="Camera lighting variation, 0 (even light) to 1 (strong gain and gradient)"/>
   <arg name="sensors" default="[odom, truth, scan, camera, pixy]" doc="Sensors to simulate, a YAML list"/>
+  <arg name="rates" default="{}" doc="Sensor rates (Hz) replacing the real drivers', a YAML map such as {camera: 5}"/>
   <arg name="publish_world_tf" default="false" doc="Publish the true sim_world -> odom transform (only without SLAM or localization, which own map -> odom)"/>
   <arg name="faults" default="[]" doc="Faults to inject, a YAML list such as [{kind: lidar_silent, start: 30, duration: 5}] (kinds and their parameters: labyrinth_sim/faults.py); more at run time on /sim/fault"/>
   <arg name="robots" default="[]" doc="A team instead of one robot at the world's start, a YAML list such as [{name: tb3_0, x: 1.0, y: 1.5, yaw: 0.0}, ...]: each robot's topics in its namespace, its frames prefixed (tb3_0/odom), its truth under /sim/NAME/"/>
@@ -22,6 +23,7 @@
     <param name="odom_scale_std" value="$(arg odom_scale_std)"/>
     <param name="odom_noise_std" value="$(arg odom_noise_std)"/>
     <rosparam param="sensors" subst_value="true">$(arg sensors)</rosparam>
+    <rosparam param="rates" subst_value="true">$(arg rates)</rosparam>
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
     <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
     <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>

@@ -55,15 +55,23 @@ class Reading(object):
 class Simulation(object):
     def __init__(self, world, camera_grid_csv, seed=0, noise=True, sensors=ALL_SENSORS,
                  lighting=0.0, odom_scale_std=0.005, odom_noise_std=0.002, faults=(), start=None, others=None,
-                 markers=None):
+                 markers=None, rates=None):
         """noise=False makes every sensor and the odometry exact; the odom_* figures are
         robot.OdometryDrift's (wheel scale error, noise per square root of metre); faults:
         labyrinth_sim.faults.Fault to inject (more with ``faults.add``); start: the robot's
         pose (default the world's start); others: robot.Robot's, the other robots of a team;
-        markers: a callable giving the other robots' markers for the camera (CameraRenderer.render's)."""
-        unknown = set(sensors) - set(ALL_SENSORS)
+        markers: a callable giving the other robots' markers for the camera (CameraRenderer.render's);
+        rates: sensor -> Hz replacing SENSOR_RATES' (a team's cameras at a lower rate)."""
+        try:
+            rates = dict((kind, float(rate)) for kind, rate in (rates or {}).items())
+        except (AttributeError, TypeError, ValueError):
+            raise ValueError('rates: a map of sensor to Hz, got %r' % (rates,))
+        unknown = (set(sensors) | set(rates)) - set(ALL_SENSORS)
         if unknown:
             raise ValueError('unknown sensors %s (known: %s)' % (sorted(unknown), ', '.join(ALL_SENSORS)))
+        if not all(rate > 0.0 for rate in rates.values()):
+            raise ValueError('sensor rates must be positive, got %s' % rates)
+        self.rates = dict(SENSOR_RATES, **rates)
         self.world = world
         drift = OdometryDrift(odom_scale_std, odom_noise_std, seed) if noise else OdometryDrift.perfect()
         self.robot = Robot(world, pose=start, drift=drift, others=others)
@@ -126,7 +134,7 @@ class Simulation(object):
             if due <= now + TICK / 2:
                 if not faults.silenced(kind, now):
                     readings.append(Reading(kind, now, self.read(kind)))
-                self.next_due[kind] = due + 1.0 / SENSOR_RATES[kind]
+                self.next_due[kind] = due + 1.0 / self.rates[kind]
         return self._delay_odometry(readings, now)
 
     def _delay_odometry(self, readings, now):

@@ -93,6 +93,7 @@ def team_from_params(param, worlds_dir, camera_grid):
         names, starts, colours = [''], [world.start], None
     return Team(world, param('camera_grid', camera_grid), names, starts, colours=colours,
                 seed=int(param('seed', 0)), noise=bool(param('noise', True)),
-                sensors=param('sensors', list(ALL_SENSORS)), lighting=float(param('lighting', 0.0)),
+                sensors=param('sensors', list(ALL_SENSORS)), rates=param('rates', {}),
+                lighting=float(param('lighting', 0.0)),
                 odom_scale_std=float(param('odom_scale_std', 0.005)),
                 odom_noise_std=float(param('odom_noise_std', 0.002)), faults=parse_faults(param('faults', []), 0.0))

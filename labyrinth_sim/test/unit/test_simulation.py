@@ -32,6 +32,16 @@ def test_every_sensor_keeps_its_rate_on_the_tick(world):
     assert 'camera' not in stamps
 
 
+def test_rates_replace_a_sensors_rate_and_refuse_unknown_ones(world):
+    sim = Simulation(world, GRID_CSV, sensors=('camera', 'scan'), rates={'camera': 5})
+    kinds = [reading.kind for _ in range(int(round(2.0 / TICK))) for reading in sim.step()]
+    assert kinds.count('camera') == pytest.approx(2.0 * 5, abs=1)
+    assert kinds.count('scan') == pytest.approx(2.0 * SENSOR_RATES['scan'], abs=1)
+    for rates in ({'sonar': 5}, {'camera': 0}, {'camera': 'fast'}, [5]):
+        with pytest.raises(ValueError):
+            Simulation(world, GRID_CSV, rates=rates)
+
+
 def test_readings_carry_their_data(world):
     sim = Simulation(world, GRID_CSV)
     readings = dict((r.kind, r) for _ in range(30) for r in sim.step())
