@@ -27,5 +27,6 @@
   <exec_depend>token_detector</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>token_inspector</test_depend>
   <test_depend>rostest</test_depend>
 </package>

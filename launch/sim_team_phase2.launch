@@ -13,7 +13,8 @@
   <arg name="speed" default="3" doc="Simulation speed, multiple of real time (0: as fast as possible)"/>
   <arg name="seed" default="0" doc="Seed of the simulator's noise (robot i's: seed + i)"/>
   <arg name="faults" default="[]" doc="Faults the simulator injects into every robot, a YAML list (see labyrinth_sim simulation.launch)"/>
-  <arg name="sensors" default="[odom, truth, scan, pixy]" doc="Sensors the simulator gives each robot (labyrinth_sim simulation.launch): phase 2 does not look through the Raspberry Pi camera, and rendering it for every robot took most of the CPU"/>
+  <arg name="sensors" default="[odom, truth, scan, camera, pixy]" doc="Sensors the simulator gives each robot (labyrinth_sim simulation.launch): phase 2 looks through the Raspberry Pi camera only for the team mates' markers"/>
+  <arg name="rates" default="{camera: 5}" doc="Sensor rates (Hz) replacing the real drivers' (labyrinth_sim simulation.launch): a camera rendered for every robot at raspicam_node's 10 Hz took most of the CPU, and two robots meeting head-on at 0.22 m/s close by 9 cm between two of five frames a second"/>
   <arg name="debug" default="false" doc="Show the inspectors' debug messages"/>
   <arg name="shutdown_when_finished" default="true" doc="Each inspector exits once it printed Finished"/>
 
@@ -24,6 +25,7 @@
     <arg name="faults" value="$(arg faults)"/>
     <arg name="robots" value="$(arg robots)"/>
     <arg name="sensors" value="$(arg sensors)"/>
+    <arg name="rates" value="$(arg rates)"/>
   </include>
   <node pkg="map_server" type="map_server" name="map_server" args="$(arg map_file)"/>
   <include if="$(eval coordination == 'central')" file="$(find token_inspector)/launch/team_planner.launch">

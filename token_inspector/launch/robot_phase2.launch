@@ -20,10 +20,13 @@
   </include>
   <group ns="$(arg robot)">
     <remap from="map" to="/map"/>
-    <!-- The LiDAR does not see the other Burgers: their shared poses go into the local costmap's scan. -->
+    <!-- The LiDAR does not see the other Burgers: their shared poses and the markers the camera sees go into
+         the local costmap's scan. -->
     <node pkg="token_inspector" type="teammate_scan" name="teammate_scan" respawn="true">
       <rosparam file="$(find token_inspector)/param/teammate_scan.yaml" command="load"/>
       <rosparam param="team" subst_value="true">$(arg team)</rosparam>
+      <param name="odom_frame" value="$(arg robot)/odom"/>
+      <param name="base_frame" value="$(arg robot)/base_footprint"/>
     </node>
     <include file="$(find current_pos)/launch/launch_transformer.launch">
       <arg name="debug" value="false"/>

@@ -7,3 +7,11 @@ body_radius: 0.105    # m
 body_offset: -0.032   # m
 # A localizing team mate counts once amcl's x and y variances are below this (m^2).
 sure_variance: 0.01
+# Team mates the Raspberry Pi camera sees by their markers (token_inspector.mate_sighting).
+camera_position: [0.009, 0.004, 0.15]   # m, the camera in base_footprint (the calibration grid's fit)
+marker_bottom: 0.09      # m, the marker sleeve's lower rim above the floor
+marker_radius: 0.06      # m
+sighting_range: 1.0      # m from base_footprint; farther the floor fit errs by over 5 cm
+sighting_lifetime: 0.5   # s a camera frame's sightings stay in the scan (raspicam_node: 10 Hz)
+odom_frame: odom
+base_frame: base_footprint
