@@ -25,7 +25,6 @@ import rostest
 from geometry_msgs.msg import Twist
 
 from check_team_phase2 import TeamPhase2
-from labyrinth_sim.world_loaders import load_world
 
 KILLED = "tb3_1"
 KILL_DELAY = 0.5                # s on the way to its next token
@@ -37,9 +36,6 @@ class TeamKilledRobot(TeamPhase2):
     def setUp(self):
         super(TeamKilledRobot, self).setUp()
         self.kill_at = self.killed_at = None
-
-    def true_tokens(self):
-        return load_world(rospy.get_param("~world")).tokens
 
     def finishing(self):
         return [name for name in self.names if name != KILLED]

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Rostest: a team's phase 2 in the simulator, judged by its truth (issue 19).
 
-The simulator's team (~robots, its robots list) stands at its starts. This test copies the
-token file (~tokens) and starts token_inspector's robot_phase2.launch for every robot on
-the copy, so the schedulers share the tokens by ~coordination (claims; central with
-team_planner.launch) and each robot's local costmap has the others in it. Checks: every robot prints Finished; every token visited exactly once by
+The simulator's team (~robots, its robots list) stands at its starts in ~world, or in the map
+world ~map. This test copies the token file (~tokens) and starts token_inspector's
+robot_phase2.launch for every robot on the copy, so the schedulers share the tokens by
+~coordination (claims; central with team_planner.launch) and each robot's local costmap has
+the others in it. Checks: every robot prints Finished; every token visited exactly once by
 the team, each with the true robot standing on it; each robot visits some; no contact with
 a wall or another robot; every token found in the shared token file.
 """
@@ -60,7 +61,9 @@ class TeamPhase2(unittest.TestCase):
         return dict((name, copy) for name in self.names)
 
     def true_tokens(self):
-        """The world's tokens: ~map is a map world with its token file ~tokens."""
+        """The world's tokens: ~world's, or those of the map world ~map with its token file ~tokens."""
+        if rospy.has_param("~world"):
+            return load_world(rospy.get_param("~world")).tokens
         return load_world(rospy.get_param("~map"), tokens_path=rospy.get_param("~tokens")).tokens
 
     def team_claims(self):
