@@ -9,11 +9,11 @@ a saturated colour that is not token red.
 
 The camera looks down (about 22 degrees on the Burger), so a near marker's
 top leaves the image, but its lower rim shows out to about 1.3 m. The middle
-of the blob's lowest row is the rim's point nearest the camera. The floor point that pixel
-shows (the token detector's GroundProjection) lies on the same ray, beyond the
-marker: the ray is at the rim's height after (camera height - rim height) /
-camera height of its way to the floor, and the body centre is one marker
-radius farther on, in the same direction.
+of the blob's lowest row is the rim's point nearest the camera. The floor
+point that pixel shows (the token detector's GroundProjection) lies on the
+same ray, beyond the marker: the ray is at the rim's height after (camera
+height - rim height) / camera height of its way to the floor, and the body
+centre is one marker radius farther on, in the same direction.
 """
 import numpy as np
 
@@ -21,7 +21,7 @@ from token_detector.raspicam_detector import MORPHOLOGY_KERNEL, colour_blobs, co
 
 # Every saturated hue but the token's red (raspicam_detector.RED_RANGES ends at 15 and starts at 165).
 MARKER_RANGES = (((20, 120, 60), (160, 255, 255)),)
-MIN_AREA = 40.0     # px^2: a marker 1.3 m away still covers some 150 px^2
+MIN_AREA = 40.0     # px^2: the simulator's marker 1.3 m ahead still covers 215 px^2
 
 
 class MateSighting(object):
