@@ -2,19 +2,20 @@
 """The team benchmark (issue 19): phase 2 with 1 to 4 robots sharing the tokens, one table.
 
     bench_team.py [--worlds lab random:0] [--robots 1 2 3] [--coordinations claims central] [--starts 5]
-                  [--speed 3] [--seed 0] [--out DIR]
+                  [--first-start 0] [--speed 3] [--seed 0] [--out DIR]
 
 Per world, phase 1 once (token_mission.sim_run.run_phase1, into OUT/WORLD/; a folder that
-already holds phase 1's map, tokens and recording is reused), then for every start set
-S < --starts, team size N and coordination C a team phase 2 (launch/sim_team_phase2.launch:
-each robot's amcl, move_base, scheduler and inspector, the team mates in each local costmap) in
+already holds phase 1's map, tokens and recording is reused), then for every start set S
+from --first-start on (--starts of them), team size N and coordination C a team phase 2
+(launch/sim_team_phase2.launch: each robot's amcl, move_base, scheduler and inspector, the
+team mates in each local costmap) in
 OUT/WORLD/startsS-robotsN-C/ (a team of one, once per start set whatever C, in
 startsS-robots1/). Start set S is --seed + S's kidnapped starts (sim_run.kidnapped_starts),
-robot i at its i-th for every N, so the team sizes start alike. A row per run: tokens visited/in the token file, tokens visited
-twice, robot-robot contacts, wall bumps, makespan (sim s from the simulator's start,
-localization included, until the last robot was done; '!' when one was not done at the
-timeout), total distance (m) and wall time. A team of one is the team launch
-with one robot (tb3_0).
+robot i at its i-th for every N, so the team sizes start alike. A row per run: tokens
+visited/in the token file, tokens visited twice, robot-robot contacts, wall bumps, makespan
+(sim s from the simulator's start, localization included, until the last robot was done; '!'
+when one was not done at the timeout), total distance (m) and wall time. A team of one is the
+team launch with one robot (tb3_0).
 """
 import argparse
 import os
@@ -71,6 +72,7 @@ def main():
     parser.add_argument('--coordinations', nargs='*', default=['claims', 'central'],
                         choices=('found', 'claims', 'central'), help='how the teams share the tokens')
     parser.add_argument('--starts', type=int, default=5, help='start sets per world')
+    parser.add_argument('--first-start', type=int, default=0, help='the first start set (to add sets to a folder)')
     parser.add_argument('--speed', type=float, default=3.0, help='simulation speed (times real time)')
     parser.add_argument('--seed', type=int, default=0, help="seed of the simulator's noise and of the first start set")
     parser.add_argument('--timeout-phase1', type=float, default=3600.0, help='sim s before phase 1 is stopped')
@@ -86,7 +88,7 @@ def main():
         world_out = os.path.abspath(os.path.join(args.out, world.replace(':', '-').replace(os.sep, '_')))
         try:
             distances = phase1(world, world_out, args.speed, args.seed, args.timeout_phase1)
-            for start_set in range(args.starts):
+            for start_set in range(args.first_start, args.first_start + args.starts):
                 starts = kidnapped_starts(resolve_world(world, worlds_dir()), distances, args.seed + start_set,
                                           max(args.robots))
                 teams = sorted(set((robots, '-' if robots == 1 else coordination)
