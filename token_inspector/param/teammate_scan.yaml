@@ -11,7 +11,11 @@ sure_variance: 0.01
 camera_position: [0.009, 0.004, 0.15]   # m, the camera in base_footprint (the calibration grid's fit)
 marker_bottom: 0.09      # m, the marker sleeve's lower rim above the floor
 marker_radius: 0.06      # m
-sighting_range: 1.0      # m from base_footprint; farther the floor fit errs by over 5 cm
-sighting_lifetime: 0.5   # s a camera frame's sightings stay in the scan (raspicam_node: 10 Hz)
+# m from base_footprint: placed within 5 cm out to 0.6 m, nearer than true farther on (the floor
+# fit is extrapolated past the calibration grid's 0.8 m).
+sighting_range: 1.0
+# s a camera frame's sightings stay in the scan: 5 frames of raspicam_node's 10 Hz, 2.5 of the
+# team simulation's 5 Hz.
+sighting_lifetime: 0.5
 odom_frame: odom
 base_frame: base_footprint
