@@ -1,6 +1,5 @@
 # Two rooms joined by one corridor 0.40 m wide and 2.5 m long, where two Burgers cannot pass:
-# the head-on meeting of team_headon.test, the killed robot of team_killed_robot.test, the
-# blind meeting of team_blind_meeting.test.
+# the head-on meeting of team_headon.test, the killed robot of team_killed_robot.test.
 # map.pgm/map.yaml is this world as a perfect phase 1 would have mapped it
 # (labyrinth_sim.world_map at 0.02 m, as the seed maps, the cells the robot cannot reach
 # unknown, saved by map_files.map_io); tb3_N_tokens.json are the robots' token files in
