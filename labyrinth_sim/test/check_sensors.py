@@ -5,12 +5,10 @@ Runs in test_room.yaml: a 3 x 3 m room (inner wall faces at 0.025 and 2.975 m)
 with a 2 cm token at (2.2, 1.5) and a 10 cm token at (0.8, 1.5).
 """
 import math
-import os
 import unittest
 
 import cv2
 import numpy as np
-import rospkg
 import rospy
 import rostest
 from geometry_msgs.msg import PointStamped, Pose2D, PoseStamped, Twist, Vector3
@@ -22,6 +20,7 @@ from labyrinth_sim.lidar import MOUNT_X, accuracy_bound
 from labyrinth_sim.pixy import PixyModel
 from labyrinth_sim.topic_recorder import Recorder
 from pixy_msgs.msg import PixyData
+from token_detector.raspicam_detector import shipped_grid
 
 TOKEN = (2.2, 1.5)
 TOKEN_SIZE = 0.02  # small, so its projected centroid is its centre's projection to < 1 px
@@ -111,7 +110,7 @@ class Sensors(unittest.TestCase):
                                      'beam %d at (%.2f, %.2f, %.2f): %.3f vs %.3f' % (i, x, y, yaw, measured, expected))
 
     def test_token_at_each_calibration_point_appears_at_its_pixel(self):
-        grid_csv = os.path.join(rospkg.RosPack().get_path('token_detector'), 'config', 'camera_grid_410x308.csv')
+        grid_csv = shipped_grid()
         grid = np.loadtxt(grid_csv, delimiter=',', skiprows=1)
         errors = []
         for u, v, gx, gy in grid:

@@ -27,6 +27,7 @@ from labyrinth_sim.simulation import Simulation
 from labyrinth_sim.world_loaders import resolve_world
 from token_detector.arbiter import Arbiter
 from token_detector.percepts import percepts_from_scan
+from token_detector.raspicam_detector import shipped_grid
 from token_detector.unstick import Unstick
 from token_detector.wall_following import left_wall_behaviours
 from token_inspector.localizer import WallLocalizer
@@ -89,7 +90,7 @@ def main():
     parser.add_argument("--seed", type=int, default=1, help="seed of the starts")
     args = parser.parse_args()
     pack = rospkg.RosPack()
-    grid = os.path.join(pack.get_path("token_detector"), "config", "camera_grid_410x308.csv")
+    grid = shipped_grid()
     worlds_dir = os.path.join(pack.get_path("labyrinth_sim"), "worlds")
     print("list        world            presses > %.0f s  longest s  got away  bump ticks of the worst 3" % args.press)
     for name in args.worlds:

@@ -14,9 +14,11 @@ the far half of a flat token), the bottom-centre is its near edge.
 """
 
 import math
+import os
 
 import cv2
 import numpy as np
+import rospkg
 
 from token_detector.percepts import Detection
 
@@ -67,6 +69,11 @@ def colour_blobs(mask, min_area=MIN_AREA):
     """Outer contours ((N, 2) int pixel arrays) of mask blobs of at least min_area."""
     contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     return [contour.reshape(-1, 2) for contour in contours if cv2.contourArea(contour) >= min_area]
+
+
+def shipped_grid():
+    """Path of the real robot's calibration grid that token_detector ships (every camera user's default)."""
+    return os.path.join(rospkg.RosPack().get_path("token_detector"), "config", "camera_grid_410x308.csv")
 
 
 def load_grid(path):
