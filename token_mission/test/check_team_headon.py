@@ -42,8 +42,7 @@ class TeamHeadOn(TeamPhase2):
 
     def true_tokens(self):
         """The world's tokens that are in the robots' token files."""
-        names = set(token.name for path in self.token_files.values() for token in read_tokens(path))
-        return [token for token in load_world(rospy.get_param("~world")).tokens if token.name in names]
+        return [token for token in load_world(rospy.get_param("~world")).tokens if token.name in self.tokens]
 
     def setUp(self):
         super(TeamHeadOn, self).setUp()
