@@ -18,4 +18,6 @@ sighting_range: 1.0
 # team simulation's 5 Hz.
 sighting_lifetime: 0.5
 odom_frame: odom
+# This robot's inspector's phase (latched): shared poses count from touring on.
+inspector_phase: inspector/phase
 base_frame: base_footprint
