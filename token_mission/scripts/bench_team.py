@@ -13,8 +13,9 @@ OUT/WORLD/startsS-robotsN-C/ (a team of one, once per start set whatever C, in
 startsS-robots1/). Start set S is --seed + S's kidnapped starts (sim_run.kidnapped_starts),
 robot i at its i-th for every N, so the team sizes start alike. A row per run: tokens
 visited/in the token file, tokens visited twice, robot-robot contacts, wall bumps, makespan
-(sim s from the simulator's start, localization included, until the last robot was done; '!'
-when one was not done at the timeout), total distance (m) and wall time. A team of one is the
+(sim s from the simulator's start, localization included, until every token was visited; '!'
+when one was not at the timeout), done (sim s until the last robot was done: a robot may still
+localize after the others visited every token), total distance (m) and wall time. A team of one is the
 team launch with one robot (tb3_0).
 """
 import argparse
@@ -32,8 +33,8 @@ from token_mission.sim_run import (MissionError, kidnapped_starts, phase1_distan
                                    worlds_dir)
 
 COLUMNS = ('world', 'robots', 'mode', 'starts', 'visited', 'twice', 'contacts', 'wall bumps', 'makespan s',
-           'distance m', 'wall s')
-WIDTHS = (18, 7, 8, 7, 8, 6, 9, 11, 11, 11, 7)
+           'done s', 'distance m', 'wall s')
+WIDTHS = (18, 7, 8, 7, 8, 6, 9, 11, 11, 7, 11, 7)
 PHASE1_FILES = (MAP_FILE, MAP_FILE.replace('.yaml', '.pgm'), TOKEN_FILE, RECORDING_FILE)
 
 
@@ -48,21 +49,24 @@ def phase1(world, out, speed, seed, timeout):
     return phase1_distances(out)
 
 
-def team_run(world, phase1_out, out, starts, speed, seed, timeout, coordination):
-    """One team phase 2 in out (phase 1's files copied in); team_metrics of its recording."""
+def team_run(world, phase1_out, out, starts, speed, seed, timeout, coordination, tokens):
+    """One team phase 2 in out (phase 1's files copied in); team_metrics of its recording (tokens: the token
+    file's names)."""
     os.makedirs(out, exist_ok=True)
     for name in PHASE1_FILES:
         shutil.copyfile(os.path.join(phase1_out, name), os.path.join(out, name))
     run_team_phase2(world, out, starts, speed, timeout, seed, coordination=coordination)
     runs = read_recording(os.path.join(out, RECORDING_FILE))
-    return team_metrics(dict((name.split('/')[1], run) for name, run in runs.items() if name.startswith('phase2/')))
+    return team_metrics(dict((name.split('/')[1], run) for name, run in runs.items() if name.startswith('phase2/')),
+                        tokens)
 
 
 def row(world, robots, coordination, start_set, figures, tokens, wall):
-    makespan = figures['makespan']
+    def seconds(value):
+        return '-!' if value is None else '%.0f' % value
     return (world, robots, coordination, start_set, '%d/%d' % (figures['tokens_visited'], tokens),
-            figures['visited_twice'], figures['robot_contacts'], figures['wall_bumps'],
-            '-!' if makespan is None else '%.0f' % makespan, '%.1f' % figures['distance'], '%.0f' % wall)
+            figures['visited_twice'], figures['robot_contacts'], figures['wall_bumps'], seconds(figures['makespan']),
+            seconds(figures['done']), '%.1f' % figures['distance'], '%.0f' % wall)
 
 
 def main():
@@ -97,7 +101,8 @@ def main():
                     started = time.time()
                     folder = 'starts%d-robots%d%s' % (start_set, robots, '' if robots == 1 else '-' + coordination)
                     figures = team_run(world, world_out, os.path.join(world_out, folder), starts[:robots], args.speed,
-                                       args.seed, args.timeout_phase2, 'claims' if robots == 1 else coordination)
+                                       args.seed, args.timeout_phase2, 'claims' if robots == 1 else coordination,
+                                       sorted(distances.positions))
                     rows.append(row(world, robots, coordination, start_set, figures, len(distances.positions),
                                     time.time() - started))
                     makespans.setdefault((world, robots, coordination), []).append(figures['makespan'])

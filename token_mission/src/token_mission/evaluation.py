@@ -236,16 +236,22 @@ def robot_contact(run, t, others):
                <= 2.0 * BURGER_RADIUS + CONTACT_SLACK for other in others if other.trajectory)
 
 
-def team_metrics(members):
-    """The figures of a team's phase 2 (members: robot name -> recording.Run) as a JSON-ready dict.
+def team_metrics(members, tokens):
+    """The figures of a team's phase 2 (members: robot name -> recording.Run; tokens: the names in
+    the token file) as a JSON-ready dict.
 
     tokens_visited: tokens some robot visited; visited_twice: tokens visited more than once;
     robot_contacts and wall_bumps: contact events (count_bumps) with another robot and with a
-    wall; makespan: sim time when the last robot was done (None while one is not); distance:
+    wall; makespan: sim time when every one of tokens had been visited (None while one had not);
+    done: sim time when the last robot was done (None while one is not): a robot still localizing
+    when the others have visited every token has its part in done, not in makespan; distance:
     the robots' paths added up; visits: each robot's tour.
     """
     visits = dict((robot, [visit["name"] for visit in run.tour]) for robot, run in members.items())
     every_visit = [name for tour in visits.values() for name in tour]
+    first_visit = {}    # token -> when a robot visited it first
+    for visit in (visit for run in members.values() for visit in run.tour):
+        first_visit[visit["name"]] = min(visit["t"], first_visit.get(visit["name"], visit["t"]))
     contacts = walls = 0
     for robot, run in members.items():
         others = [other for name, other in members.items() if name != robot]
@@ -256,7 +262,10 @@ def team_metrics(members):
     ends = [changes[-1][0] if stopped_by_itself(changes) else None for changes in events]
     return {"robots": len(members), "visits": visits, "tokens_visited": len(set(every_visit)),
             "visited_twice": len(every_visit) - len(set(every_visit)), "robot_contacts": contacts,
-            "wall_bumps": walls, "makespan": None if None in ends else max(ends),
+            "wall_bumps": walls,
+            "makespan": max([first_visit[name] for name in tokens], default=0.0)
+            if set(tokens) <= set(first_visit) else None,
+            "done": None if None in ends else max(ends),
             "distance": sum(path_length([pose[1:] for pose in run.trajectory]) for run in members.values())}
 
 

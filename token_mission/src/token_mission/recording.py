@@ -14,7 +14,7 @@ sim clock, starting at 0 with the simulator::
         "bumps": [[t, x, y], ...],          # wall contacts (sim_world)
         "phases": {"/token_detector/phase": [[t, "mapping"], ...]},  # one entry per change
         "found_tokens": [{"name": 0, "x": .., "y": .., "t": ..}],   # map frame, t first seen
-        "tour": [{"name": 3, "x": .., "y": ..}]}}}                  # phase 2's visits (map frame)
+        "tour": [{"name": 3, "x": .., "y": .., "t": ..}]}}}         # phase 2's visits (map frame), t first seen
 
 Writing is atomic (map_files.atomic_file), so a killed run leaves the last
 complete version.
@@ -85,9 +85,12 @@ class Run(object):
 
     def set_found(self, tokens, now):
         """The detector's tokens now, [(name, x, y)]; each keeps the time it was first seen."""
-        first_seen = dict((token["name"], token["t"]) for token in self.found_tokens)
-        self.found_tokens = [{"name": name, "x": x, "y": y, "t": first_seen.get(name, now)}
-                             for name, x, y in tokens]
+        self.found_tokens = _first_seen(self.found_tokens, tokens, now)
+
+    def set_tour(self, tokens, now):
+        """The inspector's visited tokens now, [(name, x, y)] in visiting order; each keeps the time it was
+        first seen."""
+        self.tour = _first_seen(self.tour, tokens, now)
 
     def progress(self, touring):
         """(phase, 'visited' or 'found', how many, of how many true tokens) for a progress line.
@@ -109,6 +112,11 @@ class Run(object):
                 "end_time": self.end_time, "trajectory": self.trajectory, "true_tokens": self.true_tokens,
                 "bumps": self.bumps, "phases": self.phases, "found_tokens": self.found_tokens,
                 "tour": self.tour}
+
+
+def _first_seen(before, tokens, now):
+    first_seen = dict((token["name"], token["t"]) for token in before)
+    return [{"name": name, "x": x, "y": y, "t": first_seen.get(name, now)} for name, x, y in tokens]
 
 
 def _numbers(value, count, where):
@@ -165,7 +173,7 @@ def _run_from_json(item, where):
         bumps=[_numbers(p, 3, "%s.bumps[%d]" % (where, i)) for i, p in enumerate(_list(item, "bumps", where))],
         phases=checked_phases,
         found_tokens=_points(item.get("found_tokens", []), where + ".found_tokens", with_time=True),
-        tour=_points(item.get("tour", []), where + ".tour"))
+        tour=_points(item.get("tour", []), where + ".tour", with_time=True))
 
 
 def _list(item, key, where):

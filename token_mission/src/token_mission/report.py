@@ -63,6 +63,10 @@ def centimetres(value):
     return '-' if value is None else '%.1f cm' % (100.0 * value)
 
 
+def seconds(value):
+    return '-' if value is None else '%.0f s' % value
+
+
 def summary_lines(report):
     """A few short lines per phase (the panel of the picture and summary.txt)."""
     lines = []
@@ -98,8 +102,8 @@ def summary_lines(report):
         lines.append('Team of %d' % team['robots'])
         lines.append('  tokens visited %d, twice %d' % (team['tokens_visited'], team['visited_twice']))
         lines.append('  robot contacts %d, wall bumps %d' % (team['robot_contacts'], team['wall_bumps']))
-        lines.append('  makespan %s, driven %.1f m' % ('-' if team['makespan'] is None else '%.0f s' % team['makespan'],
-                                                     team['distance']))
+        lines.append('  makespan %s (every robot done %s), driven %.1f m' % (
+            seconds(team['makespan']), seconds(team['done']), team['distance']))
     return lines
 
 
@@ -208,7 +212,7 @@ def make_report(folder, worlds_dir, world_name=None):
                                  [(visit['x'], visit['y']) for visit in run.tour]))
     team = dict((name.split('/')[1], runs[name]) for name in report['runs'] if '/' in name)
     if team:
-        report['team'] = team_metrics(team)
+        report['team'] = team_metrics(team, [t.name for t in found])
     lines = summary_lines(report)
     title = 'Mission report: %s' % (report['world'] or os.path.basename(os.path.abspath(folder)))
     image = draw_report(grid, layers, title, lines)

@@ -145,20 +145,25 @@ def test_a_teams_bumps_are_told_apart_into_robot_contacts_and_wall_bumps():
     driving = [[0.2 * i, 0.2 + 0.02 * min(i, 30), 0.0, 0.0] for i in range(60)]    # stops at x = 0.8
     phases = {"/inspector/phase": [[0.0, "touring"], [11.0, "done"]]}
     members = {"tb3_0": Run(trajectory=driving, bumps=[[6.0, 0.8, 0.0], [6.01, 0.8, 0.0]], phases=phases,
-                            tour=[{"name": 4, "x": 0.0, "y": 0.0}]),
+                            tour=[{"name": 4, "x": 0.0, "y": 0.0, "t": 7.0}]),
                "tb3_1": Run(trajectory=still, bumps=[[9.0, 1.0, 0.0]], phases=phases,
-                            tour=[{"name": 4, "x": 0.0, "y": 0.0}, {"name": 5, "x": 1.0, "y": 0.0}])}
-    figures = team_metrics(members)
+                            tour=[{"name": 4, "x": 0.0, "y": 0.0, "t": 5.0},
+                                  {"name": 5, "x": 1.0, "y": 0.0, "t": 10.0}])}
+    figures = team_metrics(members, [4, 5])
     assert figures["robot_contacts"] == 1 and figures["wall_bumps"] == 1
     assert figures["tokens_visited"] == 2 and figures["visited_twice"] == 1
     assert figures["visits"] == {"tb3_0": [4], "tb3_1": [4, 5]}
-    assert figures["makespan"] == 11.0 and figures["distance"] == pytest.approx(0.6 + 0.95)
+    assert figures["makespan"] == 10.0 and figures["done"] == 11.0
+    assert figures["distance"] == pytest.approx(0.6 + 0.95)
 
 
-def test_a_team_with_a_robot_not_done_has_no_makespan():
-    done = Run(phases={"/inspector/phase": [[0.0, "touring"], [11.0, "done"]]})
-    touring = Run(phases={"/inspector/phase": [[0.0, "touring"]]})
-    assert team_metrics({"tb3_0": done, "tb3_1": touring})["makespan"] is None
+def test_the_makespan_ends_with_the_last_tokens_first_visit_and_done_with_the_last_robot():
+    done = Run(phases={"/inspector/phase": [[0.0, "touring"], [11.0, "done"]]},
+               tour=[{"name": 1, "x": 0.0, "y": 0.0, "t": 4.0}, {"name": 2, "x": 1.0, "y": 0.0, "t": 9.0}])
+    localizing = Run(phases={"/inspector/phase": [[0.0, "localizing"]]})
+    figures = team_metrics({"tb3_0": done, "tb3_1": localizing}, [1, 2])
+    assert figures["makespan"] == 9.0 and figures["done"] is None
+    assert team_metrics({"tb3_0": done, "tb3_1": localizing}, [1, 2, 3])["makespan"] is None
 
 
 def test_a_map_of_the_world_loses_no_wall_and_a_cut_one_is_found():

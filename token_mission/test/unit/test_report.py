@@ -94,7 +94,7 @@ def test_phase_2_adds_its_path_and_tour(tmp_path):
     phase2 = Run(world_is_map=True, end_time=60.0,
                  trajectory=[[0.0, 0.0, 0.0, 0.0]] + [[1.0 + 2.0 * i, 0.5 + 0.02 * i, 0.6, 0.0] for i in range(20)],
                  phases={"/inspector/phase": [[0.0, "localizing"], [20.0, "touring"], [55.0, "finished"]]},
-                 tour=[{"name": 1, "x": 1.0, "y": 0.44}, {"name": 0, "x": 0.82, "y": 0.0}])
+                 tour=[{"name": 1, "x": 1.0, "y": 0.44, "t": 30.0}, {"name": 0, "x": 0.82, "y": 0.0, "t": 50.0}])
     write_inputs(tmp_path, {"phase1": phase1_run(), "phase2": phase2})
     report = make_report(str(tmp_path), WORLDS_DIR)
     assert report["phase2"]["tour"] == [1, 0]
@@ -117,18 +117,19 @@ def test_phase_2_adds_its_path_and_tour(tmp_path):
 
 
 def test_a_teams_phase_2_has_each_robots_path_and_tour_and_the_team_figures(tmp_path):
-    # tb3_0 drives along y = 0.6 and visits token 1, tb3_1 along y = -0.2 and visits token 0.
+    # tb3_0 drives along y = 0.6 and visits token 1 at 35 s, tb3_1 along y = -0.2 and visits token 0 at 30 s.
     def part(y, token, done):
         return Run(world_is_map=True, end_time=done, trajectory=[[2.0 * i, 0.3 + 0.03 * i, y, 0.0] for i in range(20)],
                    phases={"/inspector/phase": [[0.0, "localizing"], [10.0, "touring"], [done, "done"]]},
                    tour=[token])
-    write_inputs(tmp_path, {"phase1": phase1_run(), "phase2/tb3_0": part(0.6, {"name": 1, "x": 1.0, "y": 0.44}, 40.0),
-                            "phase2/tb3_1": part(-0.2, {"name": 0, "x": 0.82, "y": 0.0}, 38.0)})
+    write_inputs(tmp_path, {"phase1": phase1_run(),
+                            "phase2/tb3_0": part(0.6, {"name": 1, "x": 1.0, "y": 0.44, "t": 35.0}, 40.0),
+                            "phase2/tb3_1": part(-0.2, {"name": 0, "x": 0.82, "y": 0.0, "t": 30.0}, 38.0)})
     report = make_report(str(tmp_path), WORLDS_DIR)
     assert report["runs"] == ["phase1", "phase2/tb3_0", "phase2/tb3_1"]
     assert report["phase2/tb3_0"]["tour"] == [1] and report["phase2/tb3_1"]["tour"] == [0]
     assert report["team"]["tokens_visited"] == 2 and report["team"]["visited_twice"] == 0
-    assert report["team"]["makespan"] == 40.0
+    assert report["team"]["makespan"] == 35.0 and report["team"]["done"] == 40.0
     assert report["team"]["distance"] == pytest.approx(2 * 0.57)
     image = cv2.imread(str(tmp_path / "report.png"))
     view = MapView(room_map(), [])
@@ -136,7 +137,7 @@ def test_a_teams_phase_2_has_each_robots_path_and_tour_and_the_team_figures(tmp_
     assert colour_near(image, view.pixel(0.45, -0.2), PATH_COLOURS[2])
     assert not colour_near(image, view.pixel(0.45, -0.2), PATH_COLOURS[1])
     summary = (tmp_path / "summary.txt").read_text()
-    assert "Phase 2, tb3_1" in summary and "Team of 2" in summary and "makespan 40 s" in summary
+    assert "Phase 2, tb3_1" in summary and "Team of 2" in summary and "makespan 35 s (every robot done 40 s)" in summary
 
 
 def test_a_phase_2_that_did_not_finish_has_no_tour_figures(tmp_path):
