@@ -5,7 +5,8 @@ Each runs in its robot's namespace (tb3_0, tb3_1) with a fake pose_tf there,
 a fake inspector's phase (a scheduler claims nothing while no inspector
 publishes it) and one pathfinder for both. The robots ask for goals at the same time, each
 goes to its token and asks again: every token is handed out once, both work,
-and the token file ends with every token found. Then a robot is killed on its
+the token file ends with every token found, and each scheduler's tokens_left counts
+down to 0 (its own visits and the other's). Then a robot is killed on its
 way (no word from it any more): once its claim lapses, the other robot's
 scheduler hands that token out.
 """
@@ -20,7 +21,7 @@ import unittest
 import rospy
 import rostest
 from nav_msgs.srv import GetPlan
-from std_msgs.msg import String
+from std_msgs.msg import String, UInt32
 from token_inspector.srv import GimmeGoal
 
 from check_scheduler import TIMEOUT, FakePose, SchedulerAndPathfinder, lab_tokens, start_node, stop
@@ -92,6 +93,10 @@ class TeamScheduler(unittest.TestCase):
             return sorted(t["name"] for t in json.load(stream) if t["found"])
 
     def test_1_two_robots_share_the_tour(self):
+        counts = dict((robot, []) for robot in ROBOTS)
+        for robot in ROBOTS:
+            rospy.Subscriber("/%s/tokens_left" % robot, UInt32, lambda msg, heard: heard.append(msg.data),
+                             callback_args=counts[robot])
         give_goal = self.start_team()
         visits = []
         threads = [threading.Thread(target=self.tour, args=(give_goal, robot, visits)) for robot in ROBOTS]
@@ -103,8 +108,11 @@ class TeamScheduler(unittest.TestCase):
         handed_out = [name for _, name in visits]
         self.assertEqual(sorted(handed_out), sorted(self.positions), "every token once: %s" % visits)
         self.assertEqual(set(robot for robot, _ in visits), set(ROBOTS), "both robots work: %s" % visits)
-        rospy.sleep(1.0)    # the last visit's word reaches the other scheduler, which saves it too
+        rospy.sleep(2.0)    # the last visit's word reaches the other scheduler, which saves and counts it too
         self.assertEqual(self.found_in_file(), sorted(self.positions))
+        for robot, heard in counts.items():
+            self.assertEqual((heard[:1], heard[-1:]), ([len(self.positions)], [0]), "%s: %s" % (robot, heard))
+            self.assertEqual(heard, sorted(heard, reverse=True), robot)
 
     def test_2_a_killed_robots_token_goes_to_the_other(self):
         for robot in ROBOTS:

@@ -19,7 +19,7 @@ from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import OccupancyGrid, Path
 from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import String
+from std_msgs.msg import String, UInt32
 from std_srvs.srv import Empty
 from token_inspector.msg import TokenClaim
 from token_inspector.srv import GimmeGoal, SkipToken, TeamGoal, TeamGoalResponse
@@ -72,7 +72,8 @@ class Senses(object):
     evidence; each ``map`` becomes the judge's scan agreement and the free
     space the approach points are taken from. The wall followers drive on the
     private ``~drive_scan`` topic while it is fresh (a team robot's scan with its
-    team mates in it), else on ``scan``. A token_detector.input_watch.RobotInputs
+    team mates in it), else on ``scan``. ``tokens_left`` is the scheduler's count of
+    tokens still to visit (None before it came). A token_detector.input_watch.RobotInputs
     of the input_watch parameters hears of every scan, pose and Pixy
     message; a scan it finds unusable goes nowhere else.
     """
@@ -85,6 +86,7 @@ class Senses(object):
         self.scan = None
         self.drive_scan = None
         self.free_space = None     # GeodesicMap of the latest map: where the robot's centre may go
+        self.tokens_left = None
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=SCANS_KEPT)
         drive_scan = rospy.get_param("~drive_scan", "")   # a team robot's: its team mates in it
         if drive_scan:
@@ -93,6 +95,10 @@ class Senses(object):
         rospy.Subscriber("pose_tf", PoseTF, self.on_pose, queue_size=1)
         rospy.Subscriber("my_pixy/block_data", PixyData, self.on_pixy, queue_size=50)
         rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
+        rospy.Subscriber("tokens_left", UInt32, self.on_tokens_left, queue_size=1)
+
+    def on_tokens_left(self, msg):
+        self.tokens_left = msg.data
 
     def wait_for_scan(self):
         while self.scan is None and not rospy.is_shutdown():
