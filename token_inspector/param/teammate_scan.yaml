@@ -5,7 +5,8 @@ map_frame: map
 # 32 mm behind the wheel axle; TurtleBot3's robot_radius 0.105).
 body_radius: 0.105    # m
 body_offset: -0.032   # m
-# A localizing team mate counts once amcl's x and y variances are below this (m^2).
+# A localizing team mate counts once amcl's x and y variances are below this (m^2), and the
+# mates' shared poses count while this robot localizes once its own amcl is as sure.
 sure_variance: 0.01
 # Team mates the Raspberry Pi camera sees by their markers (token_inspector.mate_sighting).
 camera_position: [0.009, 0.004, 0.15]   # m, the camera in base_footprint (the calibration grid's fit)
