@@ -13,14 +13,10 @@
   <arg name="strategy" default="shortest_tour" doc="Scheduler strategy: shortest_tour or the seed's nearest"/>
   <arg name="debug" default="false" doc="Show the inspector's debug messages"/>
   <arg name="shutdown_when_finished" default="false" doc="The inspector exits after Finished (the others go on)"/>
-  <!-- A team mate is seen by its shared pose once it is localized, else by the camera, which looks ahead:
-       backing up, DWA drove into a localizing mate behind it and pressed on it (lab world: 117 s and 23 s). -->
-  <arg name="move_forward_only" default="true" doc="move_base drives forwards only (DWA gets no backward speeds): behind it the robot sees no team mate that is still localizing"/>
 
   <include file="$(find token_inspector)/launch/robot_navigation.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="local_costmap_scan" value="scan_with_teammates"/>
-    <arg name="move_forward_only" value="$(arg move_forward_only)"/>
   </include>
   <group ns="$(arg robot)">
     <remap from="map" to="/map"/>
