@@ -10,7 +10,7 @@ max_var_yaw: 0.007            # (seed) rad^2, covariance[35]
 # Beyond the seed: a tight cloud on a look-alike place passes the variances, so the estimate
 # must also come confirm_distance (straight line) from where it was first sure, or
 # confirm_path along its way (circling an island), each scan on the way fitting the map there
-# (token_inspector.scan_agreement). Measured on recorded lab runs: 0.8 m straight, or 1.5 m
+# (grid_navigation.scan_agreement). Measured on recorded lab runs: 0.8 m straight, or 1.5 m
 # along, passed a look-alike place 1.1 m off. confirm_distance 0: the seed's gate.
 min_scan_agreement: 0.9       # share of the scan's beams ending within the tolerance of a wall
 scan_agreement_tolerance: 0.05  # m from a beam's end point to the map's nearest wall face

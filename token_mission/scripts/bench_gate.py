@@ -6,7 +6,7 @@
                   [--max-misfit-time 20.0]
 
 For every recording it pairs each amcl_pose with the scan of the same stamp,
-scores the scan against the map at the estimate (token_inspector.scan_agreement)
+scores the scan against the map at the estimate (grid_navigation.scan_agreement)
 and feeds the LocalizationGate as the inspector does. Prints per run when the
 gate would pass and how far the passing estimate lies from the truth, and over
 all of amcl's sure estimates the agreement by true error (within 5 cm, 5-20 cm,
@@ -32,7 +32,7 @@ from grid_navigation.planar import compose, normalize_angle
 from labyrinth_sim.lidar import MOUNT_X, MOUNT_Y
 from map_files.map_io import load_map
 from token_inspector.localizer import LocalizationGate, estimate_from_covariance
-from token_inspector.scan_agreement import ScanAgreement
+from grid_navigation.scan_agreement import ScanAgreement
 
 LIDAR_MOUNT = (MOUNT_X, MOUNT_Y, 0.0)
 LOCALIZED_WITHIN = 0.05            # m, the acceptance's bound on the true error

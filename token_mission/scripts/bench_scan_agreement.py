@@ -3,7 +3,7 @@
 
 Takes simulated scans (labyrinth_sim's Lidar, with noise) from random free poses of a map
 world, optionally with a wall box the map lacks (the wall_moved fault), and scores each
-against the map (token_inspector.scan_agreement) from the true pose, from poses 15 and 30 cm
+against the map (grid_navigation.scan_agreement) from the true pose, from poses 15 and 30 cm
 off, with the yaw 0.15 rad off and from a random free pose (kidnapped). Prints per case the
 5th, 50th and 95th percentile of the share of beams on the map's walls (the gate's and the
 lost check's) and of the unblocked share (the lost check's excuse for beams cut short).
@@ -19,7 +19,7 @@ import numpy as np
 from labyrinth_sim.lidar import RANGE_MAX, RANGE_MIN, Lidar
 from labyrinth_sim.world_loaders import load_map_world
 from map_files.map_io import load_map
-from token_inspector.scan_agreement import ScanAgreement
+from grid_navigation.scan_agreement import ScanAgreement
 
 CASES = ("truth", "15 cm off", "30 cm off", "yaw 0.15 off", "kidnapped")
 

@@ -4,7 +4,7 @@ amcl_pose carries the stamp of the scan amcl used, but the estimate and the
 scan reach the inspector on two topics in either order: a scan that came
 first waits in a short queue, an estimate that came first waits for its
 scan. Every estimate is then scored (the share of the scan's beams that end
-on the map's walls seen from it, token_inspector.scan_agreement) and handed
+on the map's walls seen from it, grid_navigation.scan_agreement) and handed
 to the WallLocalizer's gate until it passes, to the LostCheck after that.
 
 Plain Python, thread-safe: the node feeds scans and estimates from their

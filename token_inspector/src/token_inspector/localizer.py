@@ -17,7 +17,7 @@ once all of these hold:
   (straight line) from where it was first sure, or ``confirm_path``
   metres along its way (measured between points ``PATH_STEP`` apart),
   with the scan of every estimate on the way fitting the map there (a
-  share of at least ``min_agreement``, see token_inspector.scan_agreement). A tight cloud in a look-alike place
+  share of at least ``min_agreement``, see grid_navigation.scan_agreement). A tight cloud in a look-alike place
   fits its first scans, but not those a few metres on. The path alone is
   not enough: a wall follower circling a small island (lab: 1.3 m by
   0.3 m) goes round a loop that a look-alike loop elsewhere fits for a

@@ -37,7 +37,7 @@ from token_inspector.estimate_judge import SCANS_KEPT, Scan
 from token_inspector.geodesic import GeodesicMap
 from token_inspector.give_way import GiveWay, Mate, refuge
 from token_inspector.localizer import estimate_from_covariance
-from token_inspector.scan_agreement import ScanAgreement
+from grid_navigation.scan_agreement import ScanAgreement
 from token_inspector.team_claims import WAIT, TeamClaims, TeamSchedule
 from token_inspector.teammates import DONE, PLACED, robot_names, still_on_the_way
 

@@ -7,7 +7,7 @@ from token_detector.pose_history import PoseHistory
 from token_detector.wall_following import WallFollowingParams
 from token_inspector.estimate_judge import EstimateJudge, Scan
 from token_inspector.localizer import LocalizationGate, LostCheck, WallLocalizer, estimate_from_covariance
-from token_inspector.scan_agreement import ScanAgreement
+from grid_navigation.scan_agreement import ScanAgreement
 
 RESOLUTION = 0.05
 SURE = [0.001 if i in (0, 7, 35) else 0.0 for i in range(36)]

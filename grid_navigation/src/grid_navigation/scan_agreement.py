@@ -68,12 +68,12 @@ class ScanAgreement(object):
         on_wall, _ = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=False)
         return float(np.mean(on_wall)) if len(on_wall) else None
 
-    def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max):
+    def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max, min_beams=1):
         """fraction over the beams not cut short: a beam that misses the walls counts only when it
-        crosses a wall of the map on its way. None if no beam is left."""
+        crosses a wall of the map on its way. None if fewer than min_beams are left."""
         on_wall, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
         counted = on_wall | crossed
-        return float(np.sum(on_wall)) / np.sum(counted) if counted.any() else None
+        return float(np.sum(on_wall)) / np.sum(counted) if np.sum(counted) >= max(1, min_beams) else None
 
     def _beams(self, sensor_pose, ranges, angles, range_min, range_max, crossings):
         """Per usable beam: does it end on a wall; does it cross an occupied cell before its last

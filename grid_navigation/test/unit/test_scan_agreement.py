@@ -3,10 +3,9 @@ import math
 
 import numpy as np
 import pytest
-from nav_msgs.msg import OccupancyGrid
 
-from current_pos.conversions import occupancy_map_from_msg
-from token_inspector.scan_agreement import ScanAgreement
+from grid_navigation.scan_agreement import ScanAgreement
+from map_files.map_io import OccupancyMap
 
 RESOLUTION = 0.05
 
@@ -78,16 +77,12 @@ def test_end_points_off_the_map_do_not_fit():
     assert 0.0 < share < 1.0
 
 
-def test_from_map_reads_the_message_as_amcl_does_its_origin_the_centre_of_cell_0():
-    grid = OccupancyGrid()
-    grid.info.resolution, grid.info.width, grid.info.height = RESOLUTION, 60, 20
+def test_from_map_reads_the_map_as_amcl_does_its_origin_the_centre_of_cell_0():
     # The corridor's cell (0, 0) has its corner at (-1, -0.5), so gmapping writes its centre.
-    grid.info.origin.position.x, grid.info.origin.position.y = -0.975, -0.475
-    grid.info.origin.orientation.w = 1.0
-    grid.data = corridor().ravel().tolist()
+    grid = OccupancyMap(corridor(), RESOLUTION, (-0.975, -0.475, 0.0))
     # Beams ending 1 cm into the walls, judged with a 1 cm tolerance: a half-cell shift shows.
     ranges, angles = scan_from(0.3, 0.1, walls=(-0.46, 0.46, -0.96, 1.96))
-    as_amcl = ScanAgreement.from_map(occupancy_map_from_msg(grid), tolerance=0.01)
+    as_amcl = ScanAgreement.from_map(grid, tolerance=0.01)
     as_corner = ScanAgreement(corridor() >= 65, RESOLUTION, (-0.975, -0.475, 0.0), tolerance=0.01)
     assert as_amcl.fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) == 1.0
     assert as_corner.fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) < 0.8
