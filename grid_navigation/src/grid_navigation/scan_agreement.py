@@ -28,10 +28,13 @@ off 0.93-0.94: it tells a kidnap or a look-alike, not a small error amcl
 corrects by itself.
 """
 
+import math
+
 import numpy as np
 
 from grid_navigation.likelihood_field import LikelihoodField, occupied_cells, usable_beams
-from map_files.map_io import corner_of_centred_origin
+from grid_navigation.planar import compose
+from map_files.map_io import UNKNOWN, corner_of_centred_origin
 
 
 class ScanAgreement(object):
@@ -54,9 +57,20 @@ class ScanAgreement(object):
     @classmethod
     def from_map(cls, grid, tolerance=0.05):
         """From a map_io.OccupancyMap (of a map message: current_pos.conversions), read as
-        amcl reads it: the scan is scored where amcl's estimate puts it."""
-        return cls(occupied_cells(grid.data), grid.resolution, corner_of_centred_origin(grid.origin, grid.resolution),
-                   tolerance)
+        amcl reads it: the scan is scored where amcl's estimate puts it.
+
+        Only the known part's bounding box (and a margin) is kept: the rest scores as off the
+        map, as unknown cells do. gmapping's grid is mostly unknown, and the lab world's full
+        992 x 992 cells took 0.12 s to prepare here, at every map update of phase 1."""
+        data = np.asarray(grid.data)
+        corner = corner_of_centred_origin(grid.origin, grid.resolution)
+        rows, cols = np.nonzero(data != UNKNOWN)
+        if len(rows):
+            margin = int(math.ceil(2.0 * tolerance / grid.resolution)) + 1
+            row0, col0 = max(0, rows.min() - margin), max(0, cols.min() - margin)
+            data = data[row0:rows.max() + margin + 1, col0:cols.max() + margin + 1]
+            corner = compose(corner, (col0 * grid.resolution, row0 * grid.resolution, 0.0))
+        return cls(occupied_cells(data), grid.resolution, corner, tolerance)
 
     def fraction(self, sensor_pose, ranges, angles, range_min, range_max):
         """Share (0..1) of the beams with a return that end on a wall; None if none returned.

@@ -92,3 +92,18 @@ def test_tolerance_must_be_positive():
     with pytest.raises(ValueError):
         ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
 
+
+
+def test_from_map_keeps_the_known_part_and_scores_as_the_whole_grid():
+    ranges, angles = scan_from(0.3, 0.1, walls=(-0.46, 0.46, -0.96, 1.96))
+    far, _ = scan_from(0.3, 0.1, walls=(-1.5, 1.5, -3.0, 3.0))
+    padded = np.full((60, 100), -1, dtype=np.int8)
+    padded[20:40, 30:90] = corridor()
+    # Cell (20, 30) of the padded grid is the corridor's cell (0, 0): corner (-1, -0.5).
+    cropped = ScanAgreement.from_map(OccupancyMap(padded, RESOLUTION, (-2.475, -1.475, 0.0)))
+    whole = ScanAgreement(padded >= 65, RESOLUTION, (-2.5, -1.5, 0.0))
+    for scan in (ranges, far):
+        for pose in ((0.3, 0.1, 0.0), (0.5, -0.2, 0.7)):
+            assert (cropped.unblocked_fraction(pose, scan, angles, 0.12, 3.5)
+                    == whole.unblocked_fraction(pose, scan, angles, 0.12, 3.5))
+    assert cropped.field.shape[0] < padded.shape[0] and cropped.field.shape[1] < padded.shape[1]
