@@ -2,7 +2,7 @@
 """bench_faults: each fault of a lab day injected at a set moment of a phase, on several seeds: one table.
 
     bench_faults.py [--seeds 0 1 2] [--phase1-world small] [--phase2-map LAB_MAP.yaml]
-                    [--only lidar_silent wheel_stall ...] [--out DIR]
+                    [--only lidar_silent wheel_stall ...] [--skip-none] [--out DIR]
 
 Phase 1's faults run the whole phase 1 (token_mission.sim_run.run_phase1, the
 real gmapping) on --phase1-world and are judged with the mission report
@@ -182,6 +182,8 @@ def main():
     parser.add_argument("--phase1-world", default="small", help="shipped world of the phase 1 runs")
     parser.add_argument("--phase2-map", default=LAB_MAP, help="map_server map (its own world) of the phase 2 runs")
     parser.add_argument("--only", nargs="+", help="these faults only (and none)")
+    parser.add_argument("--skip-none", action="store_true",
+                        help="leave out the runs without a fault (a lab phase 1 takes 11 min)")
     parser.add_argument("--phases", nargs="+", default=["1", "2"], choices=["1", "2"], help="phases to run")
     parser.add_argument("--out", default=os.path.join(ROOT, ".ws", "bench_faults"), help="runs' outputs and logs")
     args = parser.parse_args()
@@ -195,7 +197,7 @@ def main():
         if phase not in args.phases:
             continue
         for name, fault in faults:
-            if args.only and name != "none" and name not in args.only:
+            if (args.only and name != "none" and name not in args.only) or (args.skip_none and name == "none"):
                 continue
             rows = []
             for seed in args.seeds:

@@ -22,6 +22,11 @@ small world (seed 0, 1.2 m and 110 degrees away) gmapping's estimate slid
 0.6 m within 1.5 s onto a look-alike place of its map, where the scans
 fitted again (0.98), and a 5 s median never fell below 0.59. Without a
 kidnap the lowest 5 s median of three small-world runs was 0.99.
+
+Each scan is scored at the pose of its own time (Percepts.placed_scan): with
+the odometry 0.5 s late all along (the fault benchmark's tf_delay), scored at
+the newest pose instead, two of three runs were taken for carried off while
+the robot turned.
 """
 
 import math
@@ -59,8 +64,8 @@ class KidnapWatch(object):
         self._map = self._agreement = None
 
     def observe(self, percepts):
-        """Score percepts' scan (at its scan_pose, on its map); True once the robot is carried off."""
-        if not self.enabled or percepts.map is None or percepts.scan_pose is None:
+        """Score percepts' placed_scan on its map; True once the robot is carried off."""
+        if not self.enabled or percepts.map is None or percepts.placed_scan is None:
             return False
         share = self._share(percepts)
         if share is None:
@@ -95,12 +100,13 @@ class KidnapWatch(object):
         if percepts.map is not self._map:
             self._map = percepts.map
             self._agreement = ScanAgreement.from_map(percepts.map, self.tolerance)
-        if len(percepts.obstacles) < self.min_beams:
+        returns, pose = percepts.placed_scan
+        if len(returns) < self.min_beams:
             return None
         # The returns back from base_footprint into the LiDAR's own polar frame.
         mount_x, mount_y, mount_yaw = BASE_SCAN
-        dx, dy = percepts.obstacles[:, 0] - mount_x, percepts.obstacles[:, 1] - mount_y
+        dx, dy = returns[:, 0] - mount_x, returns[:, 1] - mount_y
         c, s = math.cos(mount_yaw), math.sin(mount_yaw)
         xs, ys = c * dx + s * dy, c * dy - s * dx
-        return self._agreement.unblocked_fraction(compose(percepts.scan_pose, BASE_SCAN), np.hypot(xs, ys),
+        return self._agreement.unblocked_fraction(compose(pose, BASE_SCAN), np.hypot(xs, ys),
                                                   np.arctan2(ys, xs), 0.0, math.inf, self.min_beams)

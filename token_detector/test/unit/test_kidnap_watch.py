@@ -43,7 +43,7 @@ def watch_for(seconds, watch, grid, walls, pose=(0.3, 0.1, 0.0), rate=5.0):
     obstacles = returns(pose[0], pose[1], walls)
     for step in range(int(seconds * rate)):
         t = step / rate
-        if watch.observe(Percepts(obstacles=obstacles, scan_pose=pose, map=grid, time=t)):
+        if watch.observe(Percepts(placed_scan=(obstacles, pose), map=grid, time=t)):
             return t
     return None
 
@@ -69,7 +69,8 @@ def test_beams_into_the_part_not_mapped_yet_are_no_miss():
     ahead = returns(0.3, 0.1, (CORRIDOR[0], CORRIDOR[1], CORRIDOR[2], 3.0))
     watch = KidnapWatch()
     for step in range(100):
-        assert not watch.observe(Percepts(obstacles=ahead, scan_pose=(0.3, 0.1, 0.0), map=grid, time=0.2 * step))
+        assert not watch.observe(Percepts(placed_scan=(ahead, (0.3, 0.1, 0.0)), map=grid,
+                                                    time=0.2 * step))
     assert watch.lowest == pytest.approx(1.0)
 
 
@@ -78,15 +79,17 @@ def test_a_few_bad_scans_among_good_ones_are_outvoted():
     watch, grid = KidnapWatch(), corridor_map()
     for step in range(150):
         obstacles = bad if step % 3 == 0 else good
-        assert not watch.observe(Percepts(obstacles=obstacles, scan_pose=(0.3, 0.1, 0.0), map=grid, time=0.2 * step))
+        assert not watch.observe(Percepts(placed_scan=(obstacles, (0.3, 0.1, 0.0)), map=grid,
+                                                    time=0.2 * step))
 
 
-def test_no_map_or_pose_no_verdict_and_switched_off_never():
+def test_no_map_or_placed_scan_no_verdict_and_switched_off_never():
     room = returns(0.3, 0.1, ROOM)
     watch = KidnapWatch(hold=1.0)
     for step in range(20):
-        assert not watch.observe(Percepts(obstacles=room, scan_pose=None, map=corridor_map(), time=0.2 * step))
-        assert not watch.observe(Percepts(obstacles=room, scan_pose=(0.3, 0.1, 0.0), map=None, time=0.2 * step))
+        assert not watch.observe(Percepts(obstacles=room, scan_pose=(0.3, 0.1, 0.0), map=corridor_map(),
+                                                    time=0.2 * step))
+        assert not watch.observe(Percepts(placed_scan=(room, (0.3, 0.1, 0.0)), map=None, time=0.2 * step))
     assert watch.median() is None and watch.closest() == "no scan was watched against the map"
     assert watch_for(30.0, KidnapWatch(enabled=False), corridor_map(), ROOM) is None
 
