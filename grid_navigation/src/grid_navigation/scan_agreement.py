@@ -26,11 +26,6 @@ and with a 15 x 5 cm box the map lacks 0.94-0.95 (p5 0.86-0.88) and still
 0.29-0.36 (p95 0.61-0.74), 15 cm off 0.85-0.90, but with the yaw 0.15 rad
 off 0.93-0.94: it tells a kidnap or a look-alike, not a small error amcl
 corrects by itself.
-
-A map still being drawn (phase 1's SLAM map) has an unknown part: a beam
-that ends there without crossing a wall says nothing. The seen share counts
-the beams that end on a wall, in a seen cell or beyond a wall, so the beams
-cut short in the open are misses again (only the robot drives there).
 """
 
 import math
@@ -48,10 +43,9 @@ class ScanAgreement(object):
     occupied: bool grid (rows, cols), row 0 at the bottom; resolution (m per
     cell) and origin (x, y, yaw of cell (0, 0)'s corner) as in a map_server
     map. tolerance: m between a beam's end point and the nearest wall face.
-    known: bool grid of the cells the map has seen (default: all).
     """
 
-    def __init__(self, occupied, resolution, origin=(0.0, 0.0, 0.0), tolerance=0.05, known=None):
+    def __init__(self, occupied, resolution, origin=(0.0, 0.0, 0.0), tolerance=0.05):
         if tolerance <= 0.0:
             raise ValueError("the agreement tolerance must be positive, got %r" % tolerance)
         self.field = LikelihoodField(occupied, resolution, origin, max_dist=2.0 * tolerance)
@@ -59,8 +53,6 @@ class ScanAgreement(object):
         # The last entries score points off the map: never on a wall, nor a wall to cross.
         self.on_wall = np.append(self.field.distance.ravel() <= tolerance, False)
         self.occupied = np.append(np.asarray(occupied, dtype=bool).ravel(), False)
-        self.known = np.append(np.ones(self.field.shape, dtype=bool) if known is None
-                               else np.asarray(known, dtype=bool).ravel(), False)
 
     @classmethod
     def from_map(cls, grid, tolerance=0.05):
@@ -78,7 +70,7 @@ class ScanAgreement(object):
             row0, col0 = max(0, rows.min() - margin), max(0, cols.min() - margin)
             data = data[row0:rows.max() + margin + 1, col0:cols.max() + margin + 1]
             corner = compose(corner, (col0 * grid.resolution, row0 * grid.resolution, 0.0))
-        return cls(occupied_cells(data), grid.resolution, corner, tolerance, known=data != UNKNOWN)
+        return cls(occupied_cells(data), grid.resolution, corner, tolerance)
 
     def fraction(self, sensor_pose, ranges, angles, range_min, range_max):
         """Share (0..1) of the beams with a return that end on a wall; None if none returned.
@@ -87,39 +79,26 @@ class ScanAgreement(object):
         the sensor's frame. Readings outside [range_min, range_max), NaN and
         inf carry no wall and are left out.
         """
-        on_wall, _, _ = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=False)
+        on_wall, _ = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=False)
         return float(np.mean(on_wall)) if len(on_wall) else None
 
     def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max, min_beams=1):
         """fraction over the beams not cut short: a beam that misses the walls counts only when it
         crosses a wall of the map on its way. None if fewer than min_beams are left."""
-        on_wall, _, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
-        return _share(on_wall, on_wall | crossed, min_beams)
-
-    def seen_fraction(self, sensor_pose, ranges, angles, range_min, range_max, min_beams=1):
-        """fraction over the beams that end on a wall, end in a cell the map has seen or cross a
-        wall: those that end in its unknown part without crossing one are left out, and a beam cut
-        short in the open is a miss. None if fewer than min_beams are left."""
-        on_wall, seen, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
-        return _share(on_wall, on_wall | seen | crossed, min_beams)
+        on_wall, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
+        counted = on_wall | crossed
+        return float(np.sum(on_wall)) / np.sum(counted) if np.sum(counted) >= max(1, min_beams) else None
 
     def _beams(self, sensor_pose, ranges, angles, range_min, range_max, crossings):
-        """Per usable beam: does it end on a wall; does it end in a seen cell; does it cross an
-        occupied cell before its last ``tolerance`` (None unless crossings)."""
+        """Per usable beam: does it end on a wall; does it cross an occupied cell before its last
+        ``tolerance`` (None unless crossings)."""
         ranges, angles = usable_beams(ranges, angles, range_min, range_max, max_beams=0)
         x, y, yaw = sensor_pose
         cos, sin = np.cos(yaw + angles), np.sin(yaw + angles)
-        ends = self.field.cell_indices(x + ranges * cos, y + ranges * sin)
-        on_wall, seen = self.on_wall[ends], self.known[ends]
+        on_wall = self.on_wall[self.field.cell_indices(x + ranges * cos, y + ranges * sin)]
         if not crossings or len(ranges) == 0:
-            return on_wall, seen, np.zeros(len(ranges), dtype=bool)
+            return on_wall, None
         steps = np.arange(0.0, float(np.max(ranges)), 0.5 * self.field.resolution)
         along = steps[None, :] < (ranges - self.tolerance)[:, None]
         cells = self.field.cell_indices(x + steps[None, :] * cos[:, None], y + steps[None, :] * sin[:, None])
-        return on_wall, seen, np.any(self.occupied[cells] & along, axis=1)
-
-
-def _share(on_wall, counted, min_beams):
-    """Share of the counted beams on a wall; None if fewer than min_beams are counted."""
-    total = int(np.sum(counted))
-    return float(np.sum(on_wall)) / total if total >= max(1, min_beams) else None
+        return on_wall, np.any(self.occupied[cells] & along, axis=1)

@@ -107,16 +107,3 @@ def test_from_map_keeps_the_known_part_and_scores_as_the_whole_grid():
             assert (cropped.unblocked_fraction(pose, scan, angles, 0.12, 3.5)
                     == whole.unblocked_fraction(pose, scan, angles, 0.12, 3.5))
     assert cropped.field.shape[0] < padded.shape[0] and cropped.field.shape[1] < padded.shape[1]
-
-
-def test_seen_share_leaves_out_the_unknown_part_and_counts_beams_cut_short_in_the_open():
-    data = corridor()
-    data[:, 40:] = -1       # from x = 1 on not seen yet
-    grid = ScanAgreement.from_map(OccupancyMap(data, RESOLUTION, (-0.975, -0.475, 0.0)))
-    ranges, angles = scan_from(0.3, 0.1, walls=(-0.45, 0.45, -0.95, 3.0))
-    # Beams ending beyond x = 1 end in the unknown part (or off the map) without crossing a wall.
-    assert grid.seen_fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) == 1.0
-    assert grid.fraction((0.3, 0.1, 0.0), ranges, angles, 0.12, 3.5) < 1.0
-    short, _ = scan_from(0.3, 0.1, walls=(-0.2, 0.2, -0.5, 0.8))
-    assert grid.seen_fraction((0.3, 0.1, 0.0), short, angles, 0.12, 3.5) == 0.0
-    assert grid.unblocked_fraction((0.3, 0.1, 0.0), short, angles, 0.12, 3.5) is None

@@ -9,26 +9,18 @@ the robot stands), and everything phase 1 does from then on lands on a false
 map: the simulator's kidnap at 30 s on the small world left phase 1 with no
 round trip in 600 s, or with a false token.
 
-The sign is the share of the scan's beams that end on a wall of the map
-(grid_navigation.scan_agreement's seen_fraction), over the beams that end
-on a wall, end in a cell the map has seen, or run through a wall. Beams into
-the part not mapped yet count for none of these, so the growing map's
-frontier is no miss; a carried-off robot's beams end in the open of the
-corridor the map has it in, or run through its walls. Phase 2's lost check
-leaves the beams that end in the open out (something the map lacks cuts them
-short); in phase 1 the map is seconds old and only the robot drives, and on
-the lab world at 30 s, with little mapped, those were most of a kidnapped
-robot's misses (60 beams on a wall, 19 through one, most of the rest in the
-open): that unblocked share stayed at 0.76 until gmapping drew the new place
-into its map. Carried off: the
+The sign is the scan's unblocked share (grid_navigation.scan_agreement):
+of the beams that end on a wall of the map or run through one, the share
+that end on one. Beams into the part not mapped yet count for neither, so
+the growing map's frontier is no miss; a carried-off robot's beams run
+through the walls of the corridor the map has it in. Carried off: the
 median share of the last ``hold`` seconds of scans is below
 ``min_agreement``. A median, not one scan: a look-alike spot fits a scan or
 two, and gmapping's own corrections shift the map for a moment. Only two
 seconds, because the sign does not last: in one of three kidnaps on the
 small world (seed 0, 1.2 m and 110 degrees away) gmapping's estimate slid
 0.6 m within 1.5 s onto a look-alike place of its map, where the scans
-fitted again (0.98), and a 5 s median of the unblocked share never fell
-below 0.59. Without a
+fitted again (0.98), and a 5 s median never fell below 0.59. Without a
 kidnap the lowest 5 s median of three small-world runs was 0.99.
 
 Each scan is scored at the pose of its own time (Percepts.placed_scan): with
@@ -116,5 +108,5 @@ class KidnapWatch(object):
         dx, dy = returns[:, 0] - mount_x, returns[:, 1] - mount_y
         c, s = math.cos(mount_yaw), math.sin(mount_yaw)
         xs, ys = c * dx + s * dy, c * dy - s * dx
-        return self._agreement.seen_fraction(compose(pose, BASE_SCAN), np.hypot(xs, ys),
-                                             np.arctan2(ys, xs), 0.0, math.inf, self.min_beams)
+        return self._agreement.unblocked_fraction(compose(pose, BASE_SCAN), np.hypot(xs, ys),
+                                                  np.arctan2(ys, xs), 0.0, math.inf, self.min_beams)

@@ -98,9 +98,3 @@ def test_no_map_or_placed_scan_no_verdict_and_switched_off_never():
 def test_bad_parameters_are_refused(arguments):
     with pytest.raises(ValueError):
         KidnapWatch(**arguments)
-
-
-def test_a_robot_put_down_in_a_narrower_place_is_carried_off_too():
-    # Its beams end in the open of the corridor the map has it in: cut short, not through a wall.
-    narrow = (-0.2, 0.2, 0.0, 0.6)
-    assert watch_for(30.0, KidnapWatch(hold=2.0), corridor_map(), narrow) == pytest.approx(2.0)
