@@ -13,7 +13,13 @@ The sign is the scan's unblocked share (grid_navigation.scan_agreement):
 of the beams that end on a wall of the map or run through one, the share
 that end on one. Beams into the part not mapped yet count for neither, so
 the growing map's frontier is no miss; a carried-off robot's beams run
-through the walls of the corridor the map has it in. Carried off: the
+through the walls of the corridor the map has it in. Counting the beams that
+end in the open as misses too (3c074be) made a kidnap plainer, but took a
+fault-free lab run for carried off at 140 s. What it misses: a robot put
+down where gmapping still has it at the edge of a little map (the lab
+world at 30 s, seed 1: most beams ended in the unknown part or in the open,
+those counted fitted by 0.76 until gmapping drew the new place in). Carried
+off: the
 median share of the last ``hold`` seconds of scans is below
 ``min_agreement``. A median, not one scan: a look-alike spot fits a scan or
 two, and gmapping's own corrections shift the map for a moment. Only two
