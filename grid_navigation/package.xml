@@ -2,7 +2,7 @@
 <package format="3">
   <name>grid_navigation</name>
   <version>0.1.0</version>
-  <description>What the robot's code, the simulator and the evaluation share, as a ROS-free Python library: planar poses, costmap from an occupancy grid, geodesics and snapping to free space, an A* global planner, footprint and motion checks with a dynamic window controller and recoveries, the Navigator that steps them (phase 1's in-process search driver), scan points, amcl's likelihood-field sensor model and the share of a scan that fits a map (phase 2's localization gate, phase 1's kidnap watch).</description>
+  <description>What the robot's code, the simulator and the evaluation share, as a ROS-free Python library: planar poses, costmap from an occupancy grid, geodesics and snapping to free space, an A* global planner, footprint and motion checks with a dynamic window controller and recoveries, the Navigator that steps them (phase 1's in-process search driver), scan points, amcl's likelihood-field sensor model and the share of a scan that fits a map (phase 2's localization gate and lost check).</description>
   <maintainer email="tokens@example.org">Token mission team</maintainer>
   <license>MIT</license>
 

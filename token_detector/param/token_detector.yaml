@@ -115,15 +115,6 @@ unstick:
   max_time: 4.0
   retry_distance: 0.3
 
-# Carried off (token_detector.kidnap_watch): the robot stands still for good once the median share of
-# the last hold s of scans on (not through) the SLAM map's walls falls below min_agreement. Beyond
-# the seed; enabled: false turns it off.
-kidnap_watch:
-  min_agreement: 0.5
-  hold: 2.0
-  tolerance: 0.05
-  min_beams: 30
-
 # Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
 # for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
 # stopped), and drives on when they are back; camera and Pixy silences are only reported.

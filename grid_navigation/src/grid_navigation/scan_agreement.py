@@ -60,8 +60,8 @@ class ScanAgreement(object):
         amcl reads it: the scan is scored where amcl's estimate puts it.
 
         Only the known part's bounding box (and a margin) is kept: the rest scores as off the
-        map, as unknown cells do. gmapping's grid is mostly unknown, and the lab world's full
-        992 x 992 cells took 0.12 s to prepare here, at every map update of phase 1."""
+        map, as unknown cells do. A gmapping map is mostly unknown: the lab world's full 992 x 992
+        cells took 0.12 s to prepare here, their known part's 415 x 329 0.012 s."""
         data = np.asarray(grid.data)
         corner = corner_of_centred_origin(grid.origin, grid.resolution)
         rows, cols = np.nonzero(data != UNKNOWN)
@@ -82,12 +82,12 @@ class ScanAgreement(object):
         on_wall, _ = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=False)
         return float(np.mean(on_wall)) if len(on_wall) else None
 
-    def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max, min_beams=1):
+    def unblocked_fraction(self, sensor_pose, ranges, angles, range_min, range_max):
         """fraction over the beams not cut short: a beam that misses the walls counts only when it
-        crosses a wall of the map on its way. None if fewer than min_beams are left."""
+        crosses a wall of the map on its way. None if no beam is left."""
         on_wall, crossed = self._beams(sensor_pose, ranges, angles, range_min, range_max, crossings=True)
         counted = on_wall | crossed
-        return float(np.sum(on_wall)) / np.sum(counted) if np.sum(counted) >= max(1, min_beams) else None
+        return float(np.sum(on_wall)) / np.sum(counted) if counted.any() else None
 
     def _beams(self, sensor_pose, ranges, angles, range_min, range_max, crossings):
         """Per usable beam: does it end on a wall; does it cross an occupied cell before its last
