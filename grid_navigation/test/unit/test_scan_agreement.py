@@ -93,7 +93,6 @@ def test_tolerance_must_be_positive():
         ScanAgreement(corridor() >= 65, RESOLUTION, tolerance=0.0)
 
 
-
 def test_from_map_keeps_the_known_part_and_scores_as_the_whole_grid():
     ranges, angles = scan_from(0.3, 0.1, walls=(-0.46, 0.46, -0.96, 1.96))
     far, _ = scan_from(0.3, 0.1, walls=(-1.5, 1.5, -3.0, 3.0))
