@@ -133,16 +133,26 @@ def crop_to_free(obstacles, resolution, origin, margin=0.5):
     margin (the inflation radius) the walls stay cells, so that costs and
     the walls seen near the free space are those of the whole grid.
     """
-    rows, cols = np.flatnonzero(~obstacles.all(axis=1)), np.flatnonzero(~obstacles.all(axis=0))
-    if not len(rows):
+    box = bounding_box(~obstacles, resolution, origin, margin)
+    if box is None:
         return obstacles, tuple(origin)
+    rows, cols, shifted = box
+    return obstacles[rows, cols], shifted
+
+
+def bounding_box(cells, resolution, origin, margin):
+    """(row slice, column slice, origin of the box) of the bounding box of a bool grid's true cells,
+    margin (m) wider; None when no cell is true. origin: (x, y, yaw) of cell (0, 0)'s corner."""
+    rows, cols = np.flatnonzero(cells.any(axis=1)), np.flatnonzero(cells.any(axis=0))
+    if not len(rows):
+        return None
     pad = int(math.ceil(margin / resolution))
     row0, col0 = max(int(rows[0]) - pad, 0), max(int(cols[0]) - pad, 0)
     row1, col1 = int(rows[-1]) + pad + 1, int(cols[-1]) + pad + 1
     c, s = math.cos(origin[2]), math.sin(origin[2])
     u, v = col0 * resolution, row0 * resolution
     shifted = (origin[0] + c * u - s * v, origin[1] + s * u + c * v, origin[2])
-    return obstacles[row0:row1, col0:col1], shifted
+    return slice(row0, row1), slice(col0, col1), shifted
 
 
 def costmap_from_occupancy(occupancy, resolution, origin, unknown_is_lethal=True, **inflation):

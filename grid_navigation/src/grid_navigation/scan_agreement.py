@@ -28,12 +28,10 @@ off 0.93-0.94: it tells a kidnap or a look-alike, not a small error amcl
 corrects by itself.
 """
 
-import math
-
 import numpy as np
 
+from grid_navigation.costmap import bounding_box
 from grid_navigation.likelihood_field import LikelihoodField, occupied_cells, usable_beams
-from grid_navigation.planar import compose
 from map_files.map_io import UNKNOWN, corner_of_centred_origin
 
 
@@ -64,12 +62,11 @@ class ScanAgreement(object):
         cells took 0.12 s to prepare here, their known part's 415 x 329 0.012 s."""
         data = np.asarray(grid.data)
         corner = corner_of_centred_origin(grid.origin, grid.resolution)
-        rows, cols = np.nonzero(data != UNKNOWN)
-        if len(rows):
-            margin = int(math.ceil(2.0 * tolerance / grid.resolution)) + 1
-            row0, col0 = max(0, rows.min() - margin), max(0, cols.min() - margin)
-            data = data[row0:rows.max() + margin + 1, col0:cols.max() + margin + 1]
-            corner = compose(corner, (col0 * grid.resolution, row0 * grid.resolution, 0.0))
+        # The margin keeps the cells within the field's reach of a wall at the box's edge.
+        box = bounding_box(data != UNKNOWN, grid.resolution, corner, 2.0 * tolerance + grid.resolution)
+        if box is not None:
+            rows, cols, corner = box
+            data = data[rows, cols]
         return cls(occupied_cells(data), grid.resolution, corner, tolerance)
 
     def fraction(self, sensor_pose, ranges, angles, range_min, range_max):
