@@ -7,7 +7,8 @@ robot_phase2.launch for every robot on the copy, so the schedulers share the tok
 ~coordination (claims; central with team_planner.launch) and each robot's local costmap has
 the others in it. Checks: every robot prints Finished; every token visited exactly once by
 the team, each with the true robot standing on it; each robot visits some; no contact with
-a wall or another robot; every token found in the shared token file.
+a wall or another robot; every token found in the shared token file; no node's callback
+raised (rospy logs it and the node runs on without what the callback does).
 """
 import os
 import shutil
@@ -29,6 +30,7 @@ from map_files.token_file import read_tokens
 from token_mission import sim_runs
 
 TIME_LIMIT = 300.0          # sim s for the whole phase
+TRACEBACK = "Traceback (most recent call last)"
 STALL = 1.0                 # s of one wheel stall (stall(name)), renewed every half second as it goes on
 
 
@@ -93,6 +95,9 @@ class TeamPhase2(unittest.TestCase):
                 m.header.stamp.to_sec(), planar_from_pose(m.pose)))
             rospy.Subscriber("/sim/%s/bump" % name, PointStamped,
                              lambda m, b=bumps[name]: b.append((m.header.stamp.to_sec(), m.point.x, m.point.y)))
+        raised = []     # (node, first line) of rospy's report of an exception in a node's callback
+        rospy.Subscriber("/rosout", Log, lambda m: TRACEBACK in m.msg and raised.append((m.name, m.msg.split("\n")[0])),
+                         queue_size=200)
         rospy.Subscriber("/rosout", Log, lambda m: m.name.endswith("/inspector") and m.name.strip("/").split("/")[0]
                          in records and records[m.name.strip("/").split("/")[0]].add_log(
                              m.header.stamp.to_sec(), m.msg), queue_size=200)
@@ -117,6 +122,7 @@ class TeamPhase2(unittest.TestCase):
             self.assertEqual(record.unstood_tokens(positions), [], "%s reported a token it was not on: %s"
                              % (name, record.describe_visits(positions)))
             self.assertEqual(bumps[name], [], "%s touched a wall or a robot" % name)
+        self.assertEqual(sorted(set(raised)), [], "a node's callback raised")
         every_visit = sorted(token for tokens in visits.values() for token in tokens)
         self.assertEqual(every_visit, sorted(positions), "each token exactly once")
         for path in set(self.token_files.values()):
