@@ -169,7 +169,7 @@ class LocalizationGate(object):
         self.started = None
         self.confirming = None  # the Stretch being confirmed
         self.localized = None   # the Estimate that passed the gate
-        # (stamp, fits) of the sure estimates with a measured scan, the first one at or before
+        # (estimate, fits) of the sure estimates with a measured scan, the first one at or before
         # max_misfit_time before the latest
         self.verdicts = deque()
 
@@ -185,17 +185,21 @@ class LocalizationGate(object):
         """Has amcl been sure for max_misfit_time with most of its scans not fitting the map?"""
         if self.max_misfit_time == 0.0 or len(self.verdicts) < 2:
             return False
-        fitted = sum(fits for _, fits in self.verdicts)
-        return (self.verdicts[-1][0] - self.verdicts[0][0] >= self.max_misfit_time
-                and fitted < STUCK_FIT_SHARE * len(self.verdicts))
+        return (self.verdicts[-1][0].stamp - self.verdicts[0][0].stamp >= self.max_misfit_time
+                and self._fitted() < STUCK_FIT_SHARE * len(self.verdicts))
+
+    def _fitted(self):
+        return sum(fits for _, fits in self.verdicts)
 
     def respread_reason(self, now):
         """Why the particles must be spread again at time now (s); None while this try goes on."""
         if self.localized is not None or self.started is None:
             return None
         if self.stuck:
-            return ("amcl has been sure for %.0f s and most of its scans did not fit the map there: a "
-                    "look-alike place" % self.max_misfit_time)
+            sure = self.verdicts[-1][0]
+            return ("amcl has been sure for %.0f s, last at (%.2f, %.2f, %.2f), and %d of its %d scans fitted the "
+                    "map there: a look-alike place" % (self.max_misfit_time, sure.x, sure.y, sure.yaw,
+                                                      self._fitted(), len(self.verdicts)))
         if 0.0 < self.relocalize_time < now - self.started:
             # A cloud that never settles where the scans fit, sure or not.
             return "not localized %.0f s after global localization" % self.relocalize_time
@@ -224,8 +228,8 @@ class LocalizationGate(object):
         if estimate.stamp - self.started < self.min_time:
             return False
         if agreement is not None and self.confident(estimate):
-            self.verdicts.append((estimate.stamp, self.fits(agreement)))
-            while len(self.verdicts) > 1 and self.verdicts[1][0] <= estimate.stamp - self.max_misfit_time:
+            self.verdicts.append((estimate, self.fits(agreement)))
+            while len(self.verdicts) > 1 and self.verdicts[1][0].stamp <= estimate.stamp - self.max_misfit_time:
                 self.verdicts.popleft()
         if not self.fits(agreement):
             self.confirming = None
