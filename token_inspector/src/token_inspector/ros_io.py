@@ -444,7 +444,8 @@ class MoveBaseClient(object):
     does not count as a failure of the next. lock guards the runner (the
     node's control loop holds it while it steps the runner); each feedback
     pose goes to the visit evidence (visit.Evidence) as source FEEDBACK,
-    which a new goal clears.
+    which a new goal clears, and to the runner with the latest ``cmd_vel``
+    (move_base's command) for its press check.
     """
 
     def __init__(self, runner, lock, evidence, frame_id="map"):
@@ -455,6 +456,8 @@ class MoveBaseClient(object):
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         logging.getLogger("rosout").addFilter(ActionlibSendRaceFilter())
         self.seq = 0
+        self.command = None     # (linear, angular) of the latest cmd_vel
+        rospy.Subscriber("cmd_vel", Twist, self.on_command, queue_size=1)
         # move_base drives on to a goal whose client has gone: a stopped inspector's robot would
         # go and stand on the token it was after, where no team mate can visit it.
         rospy.on_shutdown(self.cancel)
@@ -482,13 +485,16 @@ class MoveBaseClient(object):
         if self.client.simple_state != actionlib.SimpleGoalState.DONE:
             self.client.cancel_goal()
 
+    def on_command(self, msg):
+        self.command = (msg.linear.x, msg.angular.z)
+
     def _on_feedback(self, seq, feedback):
         pose = planar_from_pose(feedback.base_position.pose)
         stamp = feedback.base_position.header.stamp.to_sec()
         with self.lock:
             if seq == self.seq:
                 self.evidence.add_pose(FEEDBACK, stamp, pose)
-                self.runner.on_feedback(pose, stamp)
+                self.runner.on_feedback(pose, stamp, self.command)
 
     def _on_done(self, seq, status, _result):
         with self.lock:
