@@ -38,3 +38,7 @@ max_particles: 10000
 # An update every 10 cm or 0.1 rad: two a second at 0.22 m/s (TurtleBot3: every 20 cm).
 update_min_d: 0.1
 update_min_a: 0.1
+# TurtleBot3's resample_interval 1 stays: on phase 1's gmapping map of the lab world (688f542's),
+# 10 kidnapped starts (bench_phase2.py --phase1 --runs 10 --seed 3 --time-limit 150), localized
+# within 0.3 m of where the map puts the truth / median time to the gate: as here 9/10, 39 s;
+# resample_interval 2 7/10, 34 s (one not localized); selective_resampling 8/10, 39 s (one not).
