@@ -47,11 +47,6 @@ recovery_time: 12.0           # (seed) s of wall following after a move_base fai
 # phase 1's gmapping map of the lab world).
 progress_time: 30.0           # s (0: only move_base's result ends a try)
 progress_distance: 0.5        # m
-# A try fails once the robot has not followed move_base's commands for press_time (the base's
-# poses against cmd_vel, token_detector's StuckWatch), and the wall follower backs off first:
-# DWA drove a touring team robot backwards into a localizing one it could not see and pressed
-# on it for 35 s until the progress check (lab world, 3 robots, central).
-press_time: 3.0               # s (0: only the progress check)
 # s on one token, localizing again included, before it goes back to the scheduler as unreachable
 # (skip_token_service: it comes again after the others; 0: never). The longest approach measured
 # on the shipped worlds took 230 s (lab, move_base stalled by two tokens at walls).

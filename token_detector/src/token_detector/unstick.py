@@ -62,15 +62,6 @@ class StuckWatch(object):
     def reset(self):
         self.samples.clear()
 
-    def carry_on(self, other):
-        """Judge on from other's samples: another driver pressed, and this one's escape is the way out."""
-        self.samples = deque(other.samples)
-
-    @property
-    def last_command(self):
-        """The latest sample's command, None without samples."""
-        return self.samples[-1][2] if self.samples else None
-
     def update(self, time, pose, command):
         """Take one control step: its time (s), map pose and the command given before it.
 

@@ -135,11 +135,10 @@ class TokenApproach(object):
             orders.append((SEND_GOAL, self.target))
         elif action == runners.RECOVER:
             if self.last != runners.RECOVER:
-                why = ("pressed on something its costmaps do not hold" if runner.pressed
-                       else "made no progress" if runner.stalled else "failed")
+                why = "made no progress" if runner.stalled else "failed"
                 orders += [(WARN, "move_base %s on token %d (%d in a row); wall following for a while"
                             % (why, self.name, runner.failures)), (END_GOAL,)]
-                self.wall_runner.start(self.goal, runner.press if runner.pressed else None)
+                self.wall_runner.start(self.goal)
             orders += self._wall_step(percepts())
         elif action == runners.REACHED:
             # move_base is done but neither pose shows the robot on the token.

@@ -54,7 +54,6 @@ MATE_SILENCE = 10.0    # s without a team mate's pose before a finished robot st
 VISITED_NAMESPACE = "visited"   # marker namespace of the visited tokens (mission_recorder reads it)
 POSE_TF, FEEDBACK = "pose_tf", "feedback"   # the visit evidence's pose sources
 DRIVE_SCAN_LAG = 0.5   # s a drive scan may lag the scan before the wall followers drive on the scan alone
-COMMAND_AGE = 0.5      # s a cmd_vel counts for the press check (move_base sends one every 0.1 s)
 
 
 def scan_from_msg(msg):
@@ -445,8 +444,7 @@ class MoveBaseClient(object):
     does not count as a failure of the next. lock guards the runner (the
     node's control loop holds it while it steps the runner); each feedback
     pose goes to the visit evidence (visit.Evidence) as source FEEDBACK,
-    which a new goal clears, and to the runner with the latest ``cmd_vel``
-    (move_base's command) for its press check.
+    which a new goal clears.
     """
 
     def __init__(self, runner, lock, evidence, frame_id="map"):
@@ -457,8 +455,6 @@ class MoveBaseClient(object):
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
         logging.getLogger("rosout").addFilter(ActionlibSendRaceFilter())
         self.seq = 0
-        self.command = (None, None)     # (time heard, (linear, angular)) of the latest cmd_vel
-        rospy.Subscriber("cmd_vel", Twist, self.on_command, queue_size=1)
         # move_base drives on to a goal whose client has gone: a stopped inspector's robot would
         # go and stand on the token it was after, where no team mate can visit it.
         rospy.on_shutdown(self.cancel)
@@ -486,22 +482,13 @@ class MoveBaseClient(object):
         if self.client.simple_state != actionlib.SimpleGoalState.DONE:
             self.client.cancel_goal()
 
-    def on_command(self, msg):
-        self.command = (rospy.get_time(), (msg.linear.x, msg.angular.z))
-
-    def recent_command(self, now):
-        """The latest cmd_vel if heard within COMMAND_AGE of now, else None: move_base publishes one
-        every control cycle, and a robot nobody commands is not pressing."""
-        heard, command = self.command
-        return command if heard is not None and now - heard <= COMMAND_AGE else None
-
     def _on_feedback(self, seq, feedback):
         pose = planar_from_pose(feedback.base_position.pose)
         stamp = feedback.base_position.header.stamp.to_sec()
         with self.lock:
             if seq == self.seq:
                 self.evidence.add_pose(FEEDBACK, stamp, pose)
-                self.runner.on_feedback(pose, stamp, self.recent_command(rospy.get_time()))
+                self.runner.on_feedback(pose, stamp)
 
     def _on_done(self, seq, status, _result):
         with self.lock:

@@ -12,13 +12,7 @@ before move_base's own recoveries give up), or when no feedback came for
 lost the goal, and one sent while it was down is never acknowledged),
 count a failure and let the
 wall follower drive for ``recovery_time`` s, so that the next try starts
-from somewhere else. A try fails at once when the base has not followed
-move_base's commands for ``press_time`` s (token_detector.unstick's
-StuckWatch on the feedback poses and the ``cmd_vel`` heard): it presses on
-what its costmaps do not hold, a team mate behind it (DWA drives backwards,
-the camera looks ahead) or something below the LiDAR's plane, and would go
-on until the progress check; the wall follower's Unstick then backs off from
-that press first; after ``max_failures`` consecutive failures give up
+from somewhere else; after ``max_failures`` consecutive failures give up
 on move_base for this goal, and the node runs the ``WallFollowerRunner``
 until the token is visited.
 
@@ -59,7 +53,7 @@ from grid_navigation.planar import normalize_angle
 from grid_navigation.recovery import CHECK_TIME
 
 from token_detector.arbiter import Arbiter, Behaviour
-from token_detector.unstick import RECOVERY_MARGIN, StuckWatch, Unstick
+from token_detector.unstick import RECOVERY_MARGIN, Unstick
 from token_detector.wall_following import (FollowWall, TurnTowardsWall, WallFollowingParams,
                                            limit_command)
 
@@ -84,12 +78,11 @@ class MoveBaseRunner(object):
     progress_time, progress_distance: a try fails when the feedback pose has
     not come progress_distance (m) from where it was progress_time (s) ago,
     or no feedback came in the progress_time after sending (progress_time 0:
-    only move_base's result counts). press_time: s of feedback poses not
-    following move_base's commands before a try fails (0: never).
+    only move_base's result counts).
     """
 
     def __init__(self, reach_distance=0.04, max_failures=10, recovery_time=12.0,
-                 progress_time=30.0, progress_distance=0.5, press_time=3.0):
+                 progress_time=30.0, progress_distance=0.5):
         if max_failures < 1:
             raise ValueError("max_failures must be at least 1")
         self.reach_distance = float(reach_distance)
@@ -100,8 +93,6 @@ class MoveBaseRunner(object):
         self.goal = None
         self.failures = 0   # consecutive, over goals: a success resets them
         self.stalled = False   # the last failure was no progress, not move_base's result
-        self.press = StuckWatch(window=press_time) if press_time > 0.0 else None
-        self.pressed = False   # the last failure was a press: press holds its samples
         self._state = None
         self._recover_until = None
         self._anchor = None    # (x, y, time) the robot has to get progress_distance from
@@ -118,22 +109,15 @@ class MoveBaseRunner(object):
             self._state = WAIT
             self._anchor = None
             self._sent_at = float(now)
-            if self.press is not None:
-                self.press.reset()
 
-    def on_feedback(self, base_pose, now, command=None):
-        """move_base's feedback pose (map x, y, yaw) at time now (s) while the goal is active, and
-        the latest command the base was told (linear, angular), None if none was heard."""
+    def on_feedback(self, base_xy, now):
+        """move_base's feedback pose (map x, y) at time now (s) while the goal is active."""
         if self._state != WAIT:
             return
-        if distance(base_pose, self.goal) <= self.reach_distance:
+        if distance(base_xy, self.goal) <= self.reach_distance:
             self._reached()
-            return
-        if self._anchor is None or distance(base_pose, self._anchor) >= self.progress_distance:
-            self._anchor = (base_pose[0], base_pose[1], float(now))
-        if self.press is not None and self.press.update(now, tuple(base_pose), command):
-            self.fail(now, stalled=True)
-            self.pressed = True
+        elif self._anchor is None or distance(base_xy, self._anchor) >= self.progress_distance:
+            self._anchor = (base_xy[0], base_xy[1], float(now))
 
     def visited(self):
         """The robot stands on the goal (by any evidence): a try still on is a success."""
@@ -152,7 +136,7 @@ class MoveBaseRunner(object):
     def fail(self, now, stalled=False):
         """Count a failed try at time now (s): recover, or give up after too many."""
         self.failures += 1
-        self.stalled, self.pressed = stalled, False
+        self.stalled = stalled
         if self.failures >= self.max_failures:
             self._state = GAVE_UP
         else:
@@ -316,15 +300,11 @@ class WallFollowerRunner(object):
             TowardsGoal(self.target, params),
         ])
 
-    def start(self, goal_xy, pressed=None):
-        """A new goal, or a new takeover for the same goal: face it first. pressed: the
-        StuckWatch of the driver before (MoveBaseRunner.press) when it pressed: back off first."""
+    def start(self, goal_xy):
+        """A new goal, or a new takeover for the same goal: face it first."""
         self.target.xy = (float(goal_xy[0]), float(goal_xy[1]))
         self.target.aligned = False
         self.guard.reset()
-        if pressed is not None:
-            self.unstick.watch.carry_on(pressed)
-            self.command = pressed.last_command
 
     @property
     def active(self):

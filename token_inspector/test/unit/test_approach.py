@@ -122,21 +122,6 @@ def test_a_wall_follower_that_does_not_move_the_robot_backs_off_and_says_so():
     assert warnings == ["token 4: the robot was told to move and did not; backing off"]
 
 
-def test_a_press_under_move_base_hands_over_to_a_wall_follower_that_backs_off_against_it_first():
-    approach = driving(started())
-    for i in range(31):     # 3 s backwards, the pose standing still: a team mate behind, out of the camera's view
-        approach.move_base_runner.on_feedback((0.0, 0.0, 0.0), 0.1 * i, (-0.15, 0.0))
-    orders = approach.step(3.1, lambda: None, False,
-                           lambda: Percepts(sectors={"left": 0.3}, left_wall=WallPoint(0.3, math.pi / 2),
-                                            pose=(0.0, 0.0, 0.0), time=3.1))
-    orders = [order for order in orders if order[0] != DEBUG]
-    assert kinds(orders) == [WARN, END_GOAL, COMMAND, WARN]
-    assert "move_base pressed on something its costmaps do not hold on token 4" in orders[0][1]
-    assert orders[-1][1] == "token 4: the robot was told to move and did not; backing off"
-    linear, angular = orders[2][1:]
-    assert linear > 0.0 and angular == 0.0      # forwards, away from what it pressed on
-
-
 def test_a_blind_robot_ends_the_goal_stands_still_and_sends_it_again_when_it_sees():
     approach = driving(started())
     assert step(approach, 0.1, blind=True) == [(END_GOAL,), (COMMAND, 0.0, 0.0)]

@@ -224,29 +224,3 @@ def test_wall_follower_runner_does_not_drive_into_a_wall_end_beside_the_front_co
     percepts = Percepts(pose=(0.0, 0.0, 0.0), free_ahead=0.0)
     linear, _ = runner.step(percepts)
     assert linear == 0.0
-
-
-def test_a_try_whose_robot_does_not_follow_the_commands_fails_at_once():
-    """move_base drives backwards into something its costmaps do not hold: the pose stands still."""
-    runner = sent_runner(press_time=3.0)
-    for i in range(30):
-        runner.on_feedback((1.0, 0.5, 0.0), 0.1 * i, (-0.15, 0.0))
-        assert runner.step(0.1 * i) == WAIT
-    runner.on_feedback((1.0, 0.5, 0.0), 3.0, (-0.15, 0.0))
-    assert runner.step(3.0) == RECOVER and runner.pressed and runner.failures == 1
-    assert runner.press.pressed() == (-1.0, 0.0)
-    assert runner.step(15.0) == SEND_GOAL
-    runner.sent(15.0)
-    runner.on_result(False, 16.0)
-    assert runner.step(16.0) == RECOVER and not runner.pressed
-
-
-def test_a_robot_that_follows_its_commands_or_is_told_to_stand_does_not_press():
-    following, standing, unheard, unwatched = (sent_runner(press_time=t) for t in (3.0, 3.0, 3.0, 0.0))
-    for i in range(100):
-        now = 0.1 * i
-        following.on_feedback((0.015 * i, 0.5, 0.0), now, (0.15, 0.0))
-        standing.on_feedback((1.0, 0.5, 0.0), now, (0.0, 0.0))
-        unheard.on_feedback((1.0, 0.5, 0.0), now)
-        unwatched.on_feedback((1.0, 0.5, 0.0), now, (0.15, 0.0))
-    assert [runner.step(10.0) for runner in (following, standing, unheard, unwatched)] == [WAIT] * 4
