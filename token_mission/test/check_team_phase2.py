@@ -96,11 +96,14 @@ class TeamPhase2(unittest.TestCase):
             rospy.Subscriber("/sim/%s/bump" % name, PointStamped,
                              lambda m, b=bumps[name]: b.append((m.header.stamp.to_sec(), m.point.x, m.point.y)))
         raised = []     # (node, first line) of rospy's report of an exception in a node's callback
-        rospy.Subscriber("/rosout", Log, lambda m: TRACEBACK in m.msg and raised.append((m.name, m.msg.split("\n")[0])),
-                         queue_size=200)
-        rospy.Subscriber("/rosout", Log, lambda m: m.name.endswith("/inspector") and m.name.strip("/").split("/")[0]
-                         in records and records[m.name.strip("/").split("/")[0]].add_log(
-                             m.header.stamp.to_sec(), m.msg), queue_size=200)
+
+        def on_log(m):
+            if TRACEBACK in m.msg:
+                raised.append((m.name, m.msg.split("\n")[0]))
+            robot = m.name.strip("/").split("/")[0]
+            if m.name.endswith("/inspector") and robot in records:
+                records[robot].add_log(m.header.stamp.to_sec(), m.msg)
+        rospy.Subscriber("/rosout", Log, on_log, queue_size=200)
         for launch in self.launches.values():
             launch.start()
         deadline = rospy.get_time() + TIME_LIMIT

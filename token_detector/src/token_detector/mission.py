@@ -132,8 +132,9 @@ class TokenMission(object):
 
     def _step(self, percepts):
         events = []
-        if self.phase != DONE:
-            self.sightings.observe(percepts)
+        if self.phase == DONE:
+            return MissionStep((0.0, 0.0), None, events)
+        self.sightings.observe(percepts)
         if self.phase == MAPPING:
             command = self._arbitrate(self.mapping, percepts, events)
             behaviour = type(self.mapping.active).__name__
@@ -142,8 +143,6 @@ class TokenMission(object):
                 self.phase = SEARCHING
                 events.append(ROUNDTRIP_COMPLETE)
             return MissionStep(command, behaviour, events)
-        if self.phase == DONE:
-            return MissionStep((0.0, 0.0), None, events)
         percepts.tokens = list(self.registry.tokens)
         before = len(self.registry)
         command = self._arbitrate(self.search, percepts, events)
