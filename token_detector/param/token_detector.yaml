@@ -115,6 +115,18 @@ unstick:
   max_time: 4.0
   retry_distance: 0.3
 
+# Carried off (token_detector.kidnap_watch): the robot stands still for good once, for hold s, no scan
+# had min_share of its returns within tolerance + range_share * range (m) of the returns of the last
+# scan that did, each scan placed by the odometry of its time; returns beyond max_range (m) are left
+# out, scans with fewer than min_beams within it too. Beyond the seed; enabled: false turns it off.
+kidnap_watch:
+  min_share: 0.6
+  hold: 1.0
+  tolerance: 0.03
+  range_share: 0.06
+  max_range: 2.0
+  min_beams: 30
+
 # Inputs (token_detector.input_watch): the robot stands still while scan or pose_tf has not come
 # for their timeout (s), or while the scans have fewer than min_scan_returns returns (the LDS-01
 # stopped), and drives on when they are back; camera and Pixy silences are only reported.

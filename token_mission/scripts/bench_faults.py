@@ -24,9 +24,13 @@ import sys
 import numpy as np
 
 from labyrinth_sim.world_loaders import load_world, resolve_world
+from map_files.token_file import read_tokens
+from token_detector.mission import CARRIED_OFF
 from token_mission import sim_runs
-from token_mission.report import ReportError, make_report
-from token_mission.sim_run import yaml_argument, run_phase1, worlds_dir
+from token_mission.evaluation import Point, count_bumps, longest_press, score_tokens, to_map_frame
+from token_mission.recording import RecordingError, read_recording
+from token_mission.report import MAP_FILE, TOKEN_FILE, ReportError, make_report
+from token_mission.sim_run import RECORDING, yaml_argument, run_phase1, worlds_dir
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 LAB_MAP = os.path.join(ROOT, "maps", "lab", "7token_round", "saved-map.yaml")
@@ -69,6 +73,16 @@ def phase1_row(world, fault, seed, out):
     tokens = len(resolve_world(world, worlds_dir()).tokens)
     result = run_phase1(world, tokens, folder, speed=4, timeout=PHASE1_TIMEOUT, seed=seed,
                         faults=[fault] if fault else [])
+    run, carried_off = carried_off_at(folder)
+    if carried_off is not None:
+        # It stopped on purpose, the token file as it was: what it holds is judged, not the stop.
+        found, false = phase1_tokens(folder, world)
+        contacts = [t for t, _, _ in run.bumps]
+        return {"outcome": "stopped: carried off, noticed after %.1f s; %d/%d found, %d false, map %s" % (
+                    carried_off - fault["start"], found, tokens, false,
+                    "saved" if os.path.exists(os.path.join(folder, MAP_FILE)) else "not saved yet"),
+                "lost": tokens - found, "duplicated": false, "bumps": count_bumps(contacts),
+                "longest_press": longest_press(contacts)}
     try:
         m = make_report(folder, worlds_dir(), world)["phase1"]
     except ReportError as error:
@@ -85,6 +99,24 @@ def phase1_row(world, fault, seed, out):
         outcome = "finished %.0f s, error max %.1f cm" % (m["sim_time"], 100 * m["error_max"])
     return {"outcome": outcome, "lost": len(m["missed"]), "duplicated": m["duplicates"] + m["false_tokens"],
             "bumps": m["bumps"], "longest_press": m["longest_press"]}
+
+
+def carried_off_at(folder):
+    """(the recorded phase 1, sim time its detector said the robot was carried off or None)."""
+    try:
+        run = read_recording(os.path.join(folder, RECORDING))["phase1"]
+    except (RecordingError, KeyError):
+        return None, None
+    return run, next((t for t, phase in run.phase_events() if phase == CARRIED_OFF), None)
+
+
+def phase1_tokens(folder, world):
+    """(true tokens found, false or duplicate ones) in folder's token file (none: none found yet)."""
+    path = os.path.join(folder, TOKEN_FILE)
+    found = [Point(t.name, t.x, t.y) for t in read_tokens(path)] if os.path.exists(path) else []
+    world = resolve_world(world, worlds_dir())
+    score = score_tokens(found, to_map_frame(world.start, world.tokens))
+    return len(score.matches), len(score.false) + len(score.duplicates)
 
 
 def placed_fault(fault, seed, world, inside):

@@ -14,6 +14,12 @@ the node only has to publish, print and save:
   navigator or move_base); ``revisit_sighting: enabled: false`` in the
   parameters, or no goals, searches by wall following alone, as the seed.
 - DONE once ``num_tokens`` tokens are registered: the robot stands still.
+- CARRIED_OFF, from either phase, once the KidnapWatch finds the scans no
+  longer fit each other along the odometry (the robot was lifted and put
+  down elsewhere): the ``CARRIED_OFF`` event, and the robot stands still
+  for good. gmapping cannot find the robot again in its map, so nothing
+  phase 1 did after that could be trusted; the token file and a saved map
+  stay as they were.
 
 In both lists Unstick comes first: a ``STUCK`` event each time it takes over
 from a robot that was told to move and did not (token_detector.unstick).
@@ -23,12 +29,13 @@ import yaml
 
 from token_detector.arbiter import Arbiter
 from token_detector.behaviours import CaptureToken, RevisitSighting, mapping_behaviours, search_behaviours
+from token_detector.kidnap_watch import KidnapWatch
 from token_detector.roundtrip_monitor import RoundtripMonitor
 from token_detector.sightings import Sightings
 from token_detector.unstick import Unstick
 from token_detector.wall_following import WallFollowingParams
 
-MAPPING, SEARCHING, DONE = "mapping", "searching", "done"
+MAPPING, SEARCHING, DONE, CARRIED_OFF = "mapping", "searching", "done", "carried_off"
 ROUNDTRIP_COMPLETE, TOKEN_REGISTERED, TOKEN_KNOWN, FINISHED, STUCK = (
     "roundtrip_complete", "token_registered", "token_known", "finished", "stuck")
 ROUNDTRIP_MESSAGE = "Initial roundtrip complete! Switched to different behaviors"
@@ -36,7 +43,7 @@ ROUNDTRIP_MESSAGE = "Initial roundtrip complete! Switched to different behaviors
 # Sections of param/token_detector.yaml the mission reads; each maps to the
 # keyword arguments of one class, whose defaults are the seed's values.
 PARAM_SECTIONS = ("wall_following", "roundtrip", "step_onto_token", "move_towards_token",
-                  "token_pass", "sightings", "revisit_sighting", "unstick")
+                  "token_pass", "sightings", "revisit_sighting", "unstick", "kidnap_watch")
 
 
 def load_params(path):
@@ -87,6 +94,7 @@ class TokenMission(object):
         wall_params = WallFollowingParams(**params.get("wall_following", {}))
         self.monitor = RoundtripMonitor(**params.get("roundtrip", {}))
         self.sightings = Sightings(**params.get("sightings", {}))
+        self.kidnap_watch = KidnapWatch(**params.get("kidnap_watch", {}))
         revisit = dict(params.get("revisit_sighting", {}))
         self.mapping = Arbiter(mapping_behaviours(wall_params, self.monitor, params.get("unstick")))
         self.search = Arbiter(search_behaviours(
@@ -132,7 +140,11 @@ class TokenMission(object):
 
     def _step(self, percepts):
         events = []
-        if self.phase == DONE:
+        if self.phase in (MAPPING, SEARCHING) and self.kidnap_watch.observe(percepts):
+            self.pause()
+            self.phase = CARRIED_OFF
+            events.append(CARRIED_OFF)
+        if self.phase in (DONE, CARRIED_OFF):
             return MissionStep((0.0, 0.0), None, events)
         self.sightings.observe(percepts)
         if self.phase == MAPPING:

@@ -70,6 +70,9 @@ class Percepts(object):
     obstacles: (N, 2) array of the scan's returns in base_footprint.
     scan_pose: the map pose when the scan was taken (it is up to 0.2 s
         old), or None when not known.
+    placed_scan: (stamp, returns in base_footprint as obstacles, odometry
+        pose) of the newest scan whose odometry pose of its own time has come,
+        or None: with the odometry late, scan_pose is the newest pose instead.
     map: the SLAM map (map_files.map_io.OccupancyMap), or None; the same
         object until a new map arrives.
     time: seconds (ROS time in the node).
@@ -79,7 +82,7 @@ class Percepts(object):
 
     def __init__(self, sectors=None, left_wall=None, pose=None, detections=(), camera_pose=None,
                  on_token=False, pixy_points=(), tokens=(), free_ahead=math.inf,
-                 obstacles=None, scan_pose=None, map=None, time=0.0, command=None):
+                 obstacles=None, scan_pose=None, placed_scan=None, map=None, time=0.0, command=None):
         self.sectors = dict((name, math.inf) for name in SECTORS)
         self.sectors.update(sectors or {})
         self.left_wall = left_wall
@@ -92,6 +95,7 @@ class Percepts(object):
         self.tokens = list(tokens)
         self.obstacles = np.zeros((0, 2)) if obstacles is None else obstacles
         self.scan_pose = scan_pose
+        self.placed_scan = placed_scan
         self.map = map
         self.time = float(time)
         self.command = command
@@ -161,6 +165,11 @@ def free_ahead_from_ranges(ranges, angle_min, angle_increment, range_min=0.12,
     return max(0.0, float(run.min()))
 
 
+def scan_returns(ranges, angle_min, angle_increment, range_min=0.12, range_max=RANGE_MAX):
+    """(N, 2) returns of one scan in base_footprint."""
+    return scan_points(ranges, angle_min, angle_increment, range_min, range_max, BASE_SCAN)
+
+
 def percepts_from_scan(ranges, angle_min, angle_increment, range_min=0.12, range_max=RANGE_MAX,
                        **others):
     """Percepts with the LiDAR part taken from one scan; others as Percepts."""
@@ -168,6 +177,5 @@ def percepts_from_scan(ranges, angle_min, angle_increment, range_min=0.12, range
                     left_wall=nearest_left_wall(ranges, angle_min, angle_increment, range_min),
                     free_ahead=free_ahead_from_ranges(ranges, angle_min, angle_increment,
                                                       range_min),
-                    obstacles=scan_points(ranges, angle_min, angle_increment, range_min,
-                                          range_max, BASE_SCAN),
+                    obstacles=scan_returns(ranges, angle_min, angle_increment, range_min, range_max),
                     **others)

@@ -16,20 +16,21 @@ from sensor_msgs.msg import CompressedImage, LaserScan
 from std_msgs.msg import String
 from visualization_msgs.msg import Marker, MarkerArray
 
-from current_pos.conversions import marker, occupancy_map_from_msg
+from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose
 from current_pos.msg import PoseTF
 from grid_navigation.planar import compose
 from map_files.map_io import MapError, save_map
 from map_files.token_file import TokenFileError
 from token_detector.mission_note import MissionNote
 from pixy_msgs.msg import PixyData
-from token_detector.percepts import percepts_from_scan
+from token_detector.percepts import percepts_from_scan, scan_returns
 from token_detector.pixy_detector import block_offset, blocks_of
 from token_detector.pose_history import PoseHistory, newest_placed
 
 STALE_CAMERA = 0.5  # s; older detections no longer describe what is ahead
 UNPLACED_KEPT = 100  # Pixy blocks (50 Hz) awaiting their pose: two seconds' worth
 FRAMES_KEPT = 20    # camera frames (10 Hz) awaiting their pose: two seconds' worth
+SCANS_KEPT = 10     # scans (5 Hz) awaiting their pose: two seconds' worth
 TOKEN_NAMESPACE = 'token'   # marker namespace of the registered tokens (mission_recorder reads it)
 
 
@@ -74,9 +75,11 @@ class Senses(object):
         self.camera, self.pixy, self.inputs = camera, pixy, inputs
         self.scan = self.map_pose = self.map_msg = self.map = None
         self.poses = PoseHistory()
+        self.odometry = PoseHistory()   # pose_tf's odometry poses: the kidnap watch's, which gmapping does not move
         self.pixy_points = []
         self.unplaced = deque(maxlen=UNPLACED_KEPT)  # (stamp, block offset) of Pixy blocks awaiting their pose
         self.frames = deque(maxlen=FRAMES_KEPT)     # (stamp, detections) of the camera's frames
+        self.scans = deque(maxlen=SCANS_KEPT)       # (stamp, scan) for the kidnap watch
         self.lock = threading.Lock()    # unplaced, pixy_points and frames: the callbacks' and the loop's threads
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         rospy.Subscriber('pose_tf', PoseTF, self.on_pose, queue_size=1)
@@ -90,6 +93,8 @@ class Senses(object):
     def on_scan(self, msg):
         if self.inputs.heard_scan(rospy.get_time(), msg.ranges, msg.range_min, msg.range_max):
             self.scan = msg
+            with self.lock:
+                self.scans.append((msg.header.stamp.to_sec(), msg))
 
     def ready(self):
         """May the robot drive? Not before the first scan and map, nor while a needed input is missing."""
@@ -103,6 +108,7 @@ class Senses(object):
         self.inputs.heard('pose_tf', rospy.get_time())
         self.map_pose = (msg.mapPose.x, msg.mapPose.y, msg.mapPose.angle)
         self.poses.add(msg.header.stamp.to_sec(), self.map_pose)
+        self.odometry.add(msg.header.stamp.to_sec(), planar_from_pose(msg.originalPose))
         self.place_pixy_blocks()
 
     def on_map(self, msg):
@@ -161,10 +167,16 @@ class Senses(object):
         with self.lock:
             pixy_points, self.pixy_points = self.pixy_points, []
             frame = newest_placed(self.frames, self.poses, STALE_CAMERA)
+            placed = newest_placed(self.scans, self.odometry, STALE_CAMERA)
         detections, camera_pose = frame or ([], None)
+        if placed is not None:
+            msg, pose = placed
+            placed = (msg.header.stamp.to_sec(),
+                      scan_returns(msg.ranges, msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max), pose)
         return percepts_from_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
                                   scan.range_max, pose=self.map_pose, detections=detections, camera_pose=camera_pose,
                                   on_token=self.pixy.on_token, pixy_points=pixy_points, scan_pose=scan_pose,
+                                  placed_scan=placed,
                                   map=self.current_map(), time=now.to_sec())
 
 

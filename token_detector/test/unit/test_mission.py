@@ -7,8 +7,8 @@ import pytest
 
 from map_files.token_file import read_tokens
 from token_detector.in_process_goals import InProcessGoals
-from token_detector.mission import (DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE, SEARCHING,
-                                    TOKEN_KNOWN, TOKEN_REGISTERED, TokenMission, load_params)
+from token_detector.mission import (CARRIED_OFF, DONE, FINISHED, MAPPING, PARAM_SECTIONS, ROUNDTRIP_COMPLETE,
+                                    SEARCHING, TOKEN_KNOWN, TOKEN_REGISTERED, TokenMission, load_params)
 from token_detector.percepts import Percepts, WallPoint
 from token_detector.pixy_detector import PixycamDetector
 from token_detector.raspicam_detector import RaspicamDetector
@@ -74,6 +74,30 @@ def test_a_pause_takes_the_drive_from_every_behaviour_and_forgets_the_last_comma
     resumed = along_wall((0.0, 0.0, 0.0))
     mission.step(resumed)
     assert resumed.command is None, "the stuck watch must not take the standstill for a robot that did not obey"
+
+
+@pytest.mark.parametrize("skip_roundtrip", [False, True])
+def test_a_carried_off_robot_stands_still_for_good_and_registers_nothing(tmp_path, skip_roundtrip):
+    class CarriedOffFromTheSecondStep(object):
+        def __init__(self):
+            self.steps = 0
+
+        def observe(self, percepts):
+            self.steps += 1
+            return self.steps >= 2
+
+    registry = TokenRegistry(str(tmp_path / "tokens.json"))
+    mission = TokenMission(1, registry, skip_roundtrip=skip_roundtrip)
+    mission.kidnap_watch = CarriedOffFromTheSecondStep()
+    assert mission.step(along_wall((0.0, 0.0, 0.0))).command != (0.0, 0.0)
+    crossing = along_wall((0.1, 0.0, 0.0))
+    crossing.on_token, crossing.pixy_points = True, [(0.19, 0.0)]
+    step = mission.step(crossing)
+    assert step.events == [CARRIED_OFF] and step.command == (0.0, 0.0) and mission.phase == CARRIED_OFF
+    for x in (0.2, 1.0, 0.05):
+        step = mission.step(along_wall((x, 0.0, 0.0)))
+        assert step.events == [] and step.command == (0.0, 0.0)
+    assert len(registry) == 0
 
 
 def test_num_tokens_must_be_positive():
