@@ -5,7 +5,9 @@ roscore's ``/run_id`` and whether the mapping round trip is done. A detector
 started under the same roscore (respawned after a crash, or restarted by
 hand) takes over the tokens registered so far and, once the round trip was
 done, searches at once: nothing found is lost or registered twice. Under a
-new roscore it starts a mission of its own, as before.
+new roscore it starts a mission of its own, as before, and so it does after
+a detector that ended its mission for good (the robot carried off: the tokens
+lie on a map that is lost, ``end``).
 """
 import json
 import os
@@ -36,3 +38,10 @@ class MissionNote(object):
     def write(self, roundtrip_done):
         write_atomically(self.path, (json.dumps({"run_id": self.run_id, "roundtrip_done": bool(roundtrip_done)})
                                      + "\n").encode("utf-8"))
+
+    def end(self):
+        """No later detector takes this mission over: the note goes (the token file stays)."""
+        try:
+            os.remove(self.path)
+        except FileNotFoundError:
+            pass

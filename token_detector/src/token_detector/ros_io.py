@@ -232,6 +232,10 @@ class Outputs(object):
         self.note.write(skip_roundtrip or bool(done))
         return skip_roundtrip or bool(done)
 
+    def end_mission(self):
+        """This mission cannot be taken over by a detector started after this one (token_detector.mission_note)."""
+        self.note.end()
+
     def save_map(self, grid):
         """Save grid (an OccupancyMap, or None before the first map) in map_server's format.
 

@@ -16,6 +16,14 @@ def test_a_detector_of_the_same_roscore_takes_over_one_of_another_does_not(tmp_p
     assert MissionNote(folder, "run-1").previous() is None
 
 
+def test_a_mission_ended_for_good_is_not_taken_over(tmp_path):
+    note = MissionNote(str(tmp_path), "run-1")
+    note.write(True)
+    note.end()
+    assert MissionNote(str(tmp_path), "run-1").previous() is None
+    note.end()   # twice, or with no note: nothing to remove
+
+
 def test_a_registry_taken_over_numbers_on_and_knows_its_tokens(tmp_path):
     path = str(tmp_path / "token_positions.json")
     write_tokens(path, [Token(0, 1.0, 1.0, 0.0, False), Token(1, 2.0, 1.0, 0.5, False)])
