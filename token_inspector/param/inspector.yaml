@@ -25,8 +25,11 @@ confirm_turn: 1.5
 relocalize_time: 120.0        # s without passing before global localization again (0: never)
 # s amcl may stay sure while most of its scans do not fit the map before global localization
 # again (0: never): a cloud on a look-alike place stays there (phase 1's gmapping map of the lab
-# world: twice for the whole relocalize_time in one phase 2), fitting a scan now and then.
-max_misfit_time: 20.0
+# world: twice for the whole relocalize_time in one phase 2), fitting a scan now and then. Ten
+# kidnapped starts on that map (bench_phase2.py --phase1 --runs 10 --seed 3 --time-limit 150), with
+# 20 s: localized after 29-117 s, mean 51 s, six respreads; with 8 s: 29-76 s, mean 45 s, the same
+# six respreads, the four runs with them 4-42 s sooner (none respread more often), 9 of 10 right either way.
+max_misfit_time: 8.0
 # Lost after the gate: the median share of the last lost_window scans on the map's walls below
 # lost_agreement, and the inspector localizes again (localizer.LostCheck; lost_window 0: never).
 lost_agreement: 0.85

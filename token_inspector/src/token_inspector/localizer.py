@@ -145,7 +145,7 @@ class LocalizationGate(object):
 
     def __init__(self, min_time=3.0, max_var_x=0.007, max_var_y=0.007, max_var_yaw=0.007,
                  min_agreement=0.9, confirm_distance=2.0, confirm_path=3.0, confirm_turn=1.5,
-                 max_misfit_time=20.0, relocalize_time=120.0):
+                 max_misfit_time=8.0, relocalize_time=120.0):
         if min_time < 0.0:
             raise ValueError("min_time must not be negative, got %r" % min_time)
         if min(max_var_x, max_var_y, max_var_yaw) <= 0.0:
