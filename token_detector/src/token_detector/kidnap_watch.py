@@ -72,8 +72,10 @@ class KidnapWatch(object):
         if not self.enabled or percepts.placed_scan is None:
             return False
         stamp, returns, pose = percepts.placed_scan
-        if self.last_stamp is not None and stamp <= self.last_stamp:
+        if stamp == self.last_stamp:
             return False
+        if self.last_stamp is not None and stamp < self.last_stamp:
+            self.reference = None     # the clock ran backwards (a bag or simulation restarted): start afresh
         self.last_stamp = stamp
         points, ranges = self.in_odometry(returns, pose)
         if len(points) < self.min_beams:

@@ -8,7 +8,7 @@ from token_detector.kidnap_watch import KidnapWatch
 from token_detector.percepts import BASE_SCAN, Percepts
 
 CORRIDOR = (-0.45, 0.45, -0.95, 1.95)     # faces of the walls in the odometry frame: bottom, top, left, right
-ROOM = (-1.2, 0.3, -2.0, 0.6)             # where the robot was put down, walls in its own frame at the old pose
+ROOM = (-1.2, 0.3, -2.0, 1.75)            # where the robot was put down, walls in its own frame at the old pose
 RATE = 5.0                                # Hz, the LDS-01
 
 
@@ -74,6 +74,13 @@ def test_each_scan_counts_once_and_scans_with_few_returns_not_at_all():
     few = KidnapWatch(hold=0.2, min_beams=400)   # more than a scan has: the scans count for nothing
     assert drive(few, 10.0, lambda t: CORRIDOR if t < 4.0 else ROOM) is None and few.lowest is None
     assert few.closest() == "no scans were watched against each other"
+
+
+def test_a_clock_that_runs_backwards_starts_the_watch_afresh():
+    watch = KidnapWatch(hold=0.2)
+    assert drive(watch, 4.0) is None
+    assert drive(watch, 4.0, lambda t: ROOM, start=0.0) is None, "the room's scans are another run's"
+    assert watch.longest == 0.0
 
 
 def test_no_placed_scan_no_verdict_and_switched_off_never():
