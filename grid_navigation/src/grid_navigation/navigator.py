@@ -36,6 +36,7 @@ from grid_navigation import costmap as costmap_module
 from grid_navigation import global_planner
 from grid_navigation.dynamic_window import ARRIVED, BLOCKED, DynamicWindowController
 from grid_navigation.global_planner import PlanningError, make_plan
+from grid_navigation.planar import transform_points
 from grid_navigation.recovery import BackOffRecovery, RotateRecovery
 
 IDLE = "idle"
@@ -82,9 +83,8 @@ PROGRESS_RESET = 0.3   # m travelled after a recovery before the recoveries star
 
 def to_current_base_frame(points, scan_pose, pose):
     """Points in the base frame at map pose scan_pose, moved into the base frame at pose."""
-    c, s = math.cos(scan_pose[2]), math.sin(scan_pose[2])
-    dx = scan_pose[0] + c * points[:, 0] - s * points[:, 1] - pose[0]
-    dy = scan_pose[1] + s * points[:, 0] + c * points[:, 1] - pose[1]
+    placed = transform_points(scan_pose, points)
+    dx, dy = placed[:, 0] - pose[0], placed[:, 1] - pose[1]
     c, s = math.cos(pose[2]), math.sin(pose[2])
     return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=1)
 
@@ -142,10 +142,8 @@ class Navigator(object):
         if not len(obstacles):
             return
         near = np.hypot(obstacles[:, 0], obstacles[:, 1]) <= self.p["obstacle_range"]
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        xs = pose[0] + c * obstacles[near, 0] - s * obstacles[near, 1]
-        ys = pose[1] + s * obstacles[near, 0] + c * obstacles[near, 1]
-        rows, cols = self.costmap.world_to_cells(xs, ys)
+        placed = transform_points(pose, obstacles[near])
+        rows, cols = self.costmap.world_to_cells(placed[:, 0], placed[:, 1])
         height, width = self.static_obstacles.shape
         inside = (rows >= 0) & (rows < height) & (cols >= 0) & (cols < width)
         rows, cols = rows[inside], cols[inside]

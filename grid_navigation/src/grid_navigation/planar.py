@@ -5,6 +5,8 @@ of every transform it meets are zero and the planar part is all that matters.
 """
 import math
 
+import numpy as np
+
 
 def yaw_from_quaternion(x, y, z, w):
     """Rotation about z of a quaternion (the yaw of ZYX Euler angles)."""
@@ -27,6 +29,12 @@ def compose(a, b):
     bx, by, byaw = b
     c, s = math.cos(ayaw), math.sin(ayaw)
     return (ax + c * bx - s * by, ay + s * bx + c * by, normalize_angle(ayaw + byaw))
+
+
+def transform_points(a, points):
+    """(N, 2) points given in frame A's child expressed in frame A's parent, as compose does for one pose."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return np.stack([a[0] + c * points[:, 0] - s * points[:, 1], a[1] + s * points[:, 0] + c * points[:, 1]], axis=1)
 
 
 def inverse(a):

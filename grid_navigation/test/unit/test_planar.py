@@ -1,8 +1,10 @@
 import math
 
+import numpy as np
 import pytest
 
-from grid_navigation.planar import compose, inverse, normalize_angle, quaternion_from_yaw, yaw_from_quaternion
+from grid_navigation.planar import (compose, inverse, normalize_angle, quaternion_from_yaw, transform_points,
+                                  yaw_from_quaternion)
 
 
 @pytest.mark.parametrize('yaw', [-3.1, -1.0, 0.0, 0.5, 1.5707, 3.1])
@@ -26,6 +28,15 @@ def test_compose_with_inverse_is_identity():
     a = (0.7, -1.2, 2.5)
     assert compose(a, inverse(a)) == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)
     assert compose(inverse(a), a) == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)
+
+
+def test_transform_points_places_each_point_as_compose_does():
+    frame = (0.4, -1.2, 2.1)
+    points = np.array([[0.0, 0.0], [1.0, 0.5], [-0.3, 2.0]])
+    placed = transform_points(frame, points)
+    assert placed.shape == (3, 2)
+    for point, (x, y) in zip(points, placed):
+        assert (x, y) == pytest.approx(compose(frame, (point[0], point[1], 0.0))[:2])
 
 
 def test_normalize_angle_wraps_into_minus_pi_pi():

@@ -29,11 +29,10 @@ with the odometry 0.5 s late (the fault benchmark's tf_delay) the newest pose
 puts a turning robot's scans off each other.
 """
 
-import math
-
 import numpy as np
 from scipy.spatial import cKDTree
 
+from grid_navigation.planar import transform_points
 from token_detector.percepts import BASE_SCAN
 
 
@@ -118,8 +117,5 @@ class KidnapWatch(object):
     def in_odometry(self, returns, pose):
         """The returns (base_footprint) within max_range of the LiDAR, in the odometry frame, and their ranges."""
         ranges = np.hypot(returns[:, 0] - BASE_SCAN[0], returns[:, 1] - BASE_SCAN[1])
-        near = returns[ranges <= self.max_range]
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        points = np.stack([pose[0] + c * near[:, 0] - s * near[:, 1], pose[1] + s * near[:, 0] + c * near[:, 1]],
-                          axis=1)
-        return points, ranges[ranges <= self.max_range]
+        near = ranges <= self.max_range
+        return transform_points(pose, returns[near]), ranges[near]

@@ -22,7 +22,7 @@ import numpy as np
 from scipy.ndimage import distance_transform_edt
 
 from grid_navigation.likelihood_field import occupied_cells
-from grid_navigation.planar import compose, inverse
+from grid_navigation.planar import compose, inverse, transform_points
 from map_files.map_io import corner_of_centred_origin
 
 Anchor = namedtuple("Anchor", "pose points")
@@ -89,8 +89,7 @@ def log_scores(walls, anchor, candidates):
     x, y, yaw = anchor.pose
     points = np.asarray(anchor.points, dtype=float)
     # The returns in the map frame, relative to the scan pose's position (the correction turns about it).
-    c, s = np.cos(yaw), np.sin(yaw)
-    rel = np.stack([c * points[:, 0] - s * points[:, 1], s * points[:, 0] + c * points[:, 1]], axis=1)
+    rel = transform_points((0.0, 0.0, yaw), points)
     dyaw = candidates[:, 2:3]
     cd, sd = np.cos(dyaw), np.sin(dyaw)
     px = x + candidates[:, 0:1] + cd * rel[:, 0] - sd * rel[:, 1]
