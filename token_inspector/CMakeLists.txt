@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation nav_msgs std_msgs)
 
 catkin_python_setup()
 
-add_message_files(FILES TokenClaim.msg)
+add_message_files(FILES GivingWay.msg TokenClaim.msg)
 add_service_files(FILES GimmeGoal.srv GimmePath.srv GimmePathLength.srv SkipToken.srv TeamGoal.srv)
 generate_messages(DEPENDENCIES nav_msgs std_msgs)
 

@@ -97,7 +97,7 @@ class TokenApproach(object):
         finds that feedback's pose already stored. lost: the lost check's
         verdict. percepts(): the wall follower's Percepts. blind: an input
         the robot drives on is missing. way(now): give_way.GiveWay's (answer,
-        refuge, team mate) or None; way None for a robot alone.
+        refuge, team mate, how giving way ended) or None; way None for a robot alone.
         """
         notes, self.notes = self.notes, []
         return notes + self._step(now, on_token, lost, percepts, blind, way)
@@ -161,7 +161,7 @@ class TokenApproach(object):
             return [(COMMAND, 0.0, self.look.speed)]
         return [(COMMAND, 0.0, 0.0), (VISITED, evidence)]
 
-    def _give_way(self, action, answer, refuge, mate):
+    def _give_way(self, action, answer, refuge, mate, ended):
         runner = self.move_base_runner
         if answer == GO_ON:
             backup, runner.failures = self.giving_way
@@ -169,7 +169,7 @@ class TokenApproach(object):
             self.backup = backup
             if backup:
                 self.wall_runner.start(self.goal)
-            return [(END_GOAL,), (INFO, "token %d: the team mate has passed; on to the token" % self.name)]
+            return [(END_GOAL,), (INFO, "token %d: %s; on to the token" % (self.name, ended))]
         orders = []
         if self.giving_way is None:
             self.giving_way = (self.backup, runner.failures)
@@ -200,7 +200,8 @@ class Standby(object):
     team holds every token left). The same rule as on the way (give_way); move_base takes the
     robot to the refuge, and there is no goal of its own to go back to afterwards.
 
-    step(way) takes give_way.GiveWay's (answer, refuge, team mate) or None and returns orders.
+    step(way) takes give_way.GiveWay's (answer, refuge, team mate, how giving way ended) or None
+    and returns orders.
     """
 
     def __init__(self):
@@ -211,8 +212,9 @@ class Standby(object):
             if self.refuge is None:
                 return []
             self.refuge = None
-            return [(END_GOAL,), (INFO, "the team mate has passed")]
-        answer, refuge, mate = way
+            return [(END_GOAL,), (INFO, "waiting for the next token; %s" % way[3] if way else
+                                  "the wait for a token is over, and with it giving way")]
+        answer, refuge, mate, _ = way
         if answer == STAND or refuge == self.refuge:
             return []       # it stands anyway, or move_base is on it
         self.refuge = refuge

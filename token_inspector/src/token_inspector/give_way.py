@@ -17,6 +17,13 @@ plans to each other's bodies in their costmaps, are a meeting too: the later
 name backs off (measured on the lab world: two robots stood touching for 300 s,
 neither with a plan, so neither in the other's way).
 
+Each robot also shares whom it gives way to and since when. A robot never gives
+way to a mate that gives way to it, and of two that each gave way to the other
+(one's drive to its refuge put the other in its way, or each judged before it
+heard the other) the later to begin drives on, of two at one time the earlier
+name (measured on the lab world: two robots in one room both stood at refuges
+for the whole ``max_wait``, then did it again).
+
 Giving way (``GiveWay``): the robot drives to a refuge, the nearest point it
 reaches without passing the other robot that lies ``clearance`` from the
 other's place and whole plan (``refuge``), and stands there until the other no
@@ -60,10 +67,15 @@ def path_ahead(path, horizon):
 
 
 class Mate(object):
-    """A team mate as a robot sees it: name, (x, y) on the map, plan (N x 2, empty without a goal)."""
+    """A team mate as a robot sees it: name, (x, y) on the map, plan (N x 2, empty without a goal),
+    giving_way: (the name of the robot it gives way to, the time it began) or None."""
 
-    def __init__(self, name, position, plan):
+    def __init__(self, name, position, plan, giving_way=None):
         self.name, self.position, self.plan = name, tuple(position), np.asarray(plan, dtype=float).reshape(-1, 2)
+        self.giving_way = giving_way
+
+    def yields_to(self, robot):
+        return self.giving_way is not None and self.giving_way[0] == robot
 
 
 def leaving_direction(path, index, run):
@@ -93,7 +105,7 @@ def yields_to(me, position, plan, mates, meet_distance, clearance, horizon, touc
     ahead = path_ahead(plan, horizon)
     for mate in sorted(mates, key=lambda mate: mate.name):
         apart = math.hypot(mate.position[0] - position[0], mate.position[1] - position[1])
-        if apart > meet_distance:
+        if apart > meet_distance or mate.yields_to(me):
             continue
         its_way = path_ahead(mate.plan, horizon)
         in_its_way = near_path(position, its_way, clearance)
@@ -148,7 +160,9 @@ class GiveWay(object):
 
     step(now, position, plan, mates, find_refuge) answers GO_ON (drive to the goal), DRIVE (to
     ``self.refuge``) or STAND (at the refuge, or where the robot is when it found none);
-    find_refuge(mate) is refuge() on the robot's map. ``mate`` is the name given way to.
+    find_refuge(mate) is refuge() on the robot's map. ``mate`` is the name given way to and
+    ``since`` the time it began, what the robot shares with its mates (their Mate.giving_way);
+    ``ended`` says how the latest giving way ended.
     """
 
     def __init__(self, me, meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0, touch_distance=0.25):
@@ -158,7 +172,7 @@ class GiveWay(object):
         self.touch_distance = float(touch_distance)
         self.horizon = float(horizon)
         self.max_wait = float(max_wait)
-        self.mate = self.refuge = self.since = None
+        self.mate = self.refuge = self.since = self.ended = None
 
     def step(self, now, position, plan, mates, find_refuge):
         if self.mate is None:
@@ -169,10 +183,23 @@ class GiveWay(object):
             self.mate, self.since, self.refuge = mate.name, now, find_refuge(mate)
             return DRIVE if self.refuge is not None else STAND
         mate = next((mate for mate in mates if mate.name == self.mate), None)
-        if mate is None or now - self.since >= self.max_wait or self._passed(mate, position):
+        self.ended = self._ended(now, mate, position)
+        if self.ended is not None:
             self.mate = self.refuge = self.since = None
             return GO_ON
         return DRIVE if self.refuge is not None else STAND
+
+    def _ended(self, now, mate, position):
+        """Why giving way to mate (None: it is no longer placed) is over, None while it is not."""
+        if mate is None:
+            return "%s is out of sight" % self.mate
+        if now - self.since >= self.max_wait:
+            return "waited %.0f s for %s" % (self.max_wait, mate.name)
+        if self._passed(mate, position):
+            return "%s has passed" % mate.name
+        if mate.yields_to(self.me) and (mate.giving_way[1], self.me) < (self.since, mate.name):
+            return "%s gives way to this robot" % mate.name
+        return None
 
     def _passed(self, mate, position):
         """The mate no longer has position in its way, and it is far or it stands out of touch."""

@@ -21,7 +21,7 @@ from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String, UInt32
 from std_srvs.srv import Empty
-from token_inspector.msg import TokenClaim
+from token_inspector.msg import GivingWay, TokenClaim
 from token_inspector.srv import GimmeGoal, SkipToken, TeamGoal, TeamGoalResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -200,37 +200,54 @@ class Mates(object):
 
 class TeamWay(object):
     """What give_way.GiveWay judges, for a robot of ``~team``: each team mate's pose and phase
-    (Mates) and move_base plan (``/NAME/`` + ``~plan_topic``), this robot's own plan, its pose
-    and free space from senses. A plan counts for PLAN_AGE after it came.
-    ``way`` is what approach.TokenApproach.step takes."""
+    (Mates), move_base plan (``/NAME/`` + ``~plan_topic``) and whom it gives way to
+    (``/NAME/inspector/giving_way``), this robot's own plan, its pose and free space from senses.
+    A plan counts for PLAN_AGE after it came. ``way`` is what approach.TokenApproach.step takes;
+    it says on ``~giving_way`` whom this robot gives way to whenever that changes."""
 
     def __init__(self, senses, team, give_way):
         self.mates = Mates(team)
         self.rule = GiveWay(self.mates.me, **give_way) if self.mates.names else None
         self.senses = senses
-        self.plans = {}
+        self.plans, self.giving_way = {}, {}
+        self.said = None
+        self.publisher = rospy.Publisher("~giving_way", GivingWay, queue_size=1, latch=True)
         topic = rospy.get_param("~plan_topic", "move_base/GlobalPlanner/plan")
         rospy.Subscriber(topic, Path, self.on_plan, callback_args=self.mates.me, queue_size=1)
         for name in self.mates.names:
             rospy.Subscriber("/%s/%s" % (name, topic), Path, self.on_plan, callback_args=name, queue_size=1)
+            rospy.Subscriber("/%s/inspector/giving_way" % name, GivingWay, self.on_giving_way, queue_size=5)
 
     def on_plan(self, msg, name):
         self.plans[name] = (rospy.get_time(), [(p.pose.position.x, p.pose.position.y) for p in msg.poses])
+
+    def on_giving_way(self, msg):
+        self.giving_way[msg.robot] = (msg.mate, msg.header.stamp.to_sec()) if msg.mate else None
+
+    def say(self, now):
+        mate = self.rule.mate
+        if mate != self.said:
+            self.said = mate
+            message = GivingWay(robot=self.rule.me, mate=mate or "")
+            message.header.stamp = rospy.Time.from_sec(self.rule.since if mate else now)
+            self.publisher.publish(message)
 
     def plan(self, name, now):
         heard, points = self.plans.get(name, (-PLAN_AGE, []))
         return points if now - heard <= PLAN_AGE else []
 
     def way(self, now):
-        """(answer, refuge, team mate) of the rule at time now, None for a robot alone or without a pose."""
+        """(answer, refuge, team mate, how the latest giving way ended) of the rule at time now, None
+        for a robot alone or without a pose."""
         pose = self.senses.evidence.pose(POSE_TF)
         if self.rule is None or pose is None:
             return None
-        mates = [Mate(name, self.mates.poses[name][:2], self.plan(name, now)) for name in self.mates.names
-                 if self.mates.placed(name)]
+        mates = [Mate(name, self.mates.poses[name][:2], self.plan(name, now), self.giving_way.get(name))
+                 for name in self.mates.names if self.mates.placed(name)]
         answer = self.rule.step(now, pose[:2], self.plan(self.rule.me, now), mates,
                                 lambda mate: self.refuge(pose, mate))
-        return answer, self.rule.refuge, self.rule.mate
+        self.say(now)
+        return answer, self.rule.refuge, self.rule.mate, self.rule.ended
 
     def linger(self, stand_by, rate):
         """Once this robot has finished: stand_by(True) (approach.Standby's giving way) every rate

@@ -223,7 +223,7 @@ def test_giving_way_drives_to_the_refuge_stands_there_then_goes_on_with_its_fail
     runner = approach.move_base_runner
     assert runner.failures == 1
     refuge = (2.6, 0.8)
-    way = [DRIVE, refuge, "tb3_0"]
+    way = [DRIVE, refuge, "tb3_0", None]
     orders = approach.step(1.2, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))
     assert kinds(orders) == [END_GOAL, INFO, SEND_GOAL] and orders[-1] == (SEND_GOAL, refuge)
     assert "giving way to tb3_0" in orders[1][1]
@@ -234,9 +234,9 @@ def test_giving_way_drives_to_the_refuge_stands_there_then_goes_on_with_its_fail
         END_GOAL, COMMAND]
     assert approach.step(1.6, lambda: None, False, beside_a_wall, False, lambda now: tuple(way)) == [
         (COMMAND, 0.0, 0.0)]
-    way[0] = GO_ON
-    assert kinds(approach.step(9.0, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))) == [
-        END_GOAL, INFO]
+    way[:] = [GO_ON, None, None, "tb3_0 has passed"]
+    orders = approach.step(9.0, lambda: None, False, beside_a_wall, False, lambda now: tuple(way))
+    assert kinds(orders) == [END_GOAL, INFO] and orders[1][1] == "token 4: tb3_0 has passed; on to the token"
     assert runner.failures == 1
     assert (SEND_GOAL, TARGET) in approach.step(9.1, lambda: None, False, beside_a_wall, False, lambda now: None)
 
@@ -245,7 +245,7 @@ def test_standing_in_the_way_without_a_refuge_stops_the_robot_but_a_visit_still_
     approach = driving(started())
 
     def way(now):
-        return STAND, None, "tb3_0"
+        return STAND, None, "tb3_0", None
     assert kinds(approach.step(0.5, lambda: None, False, beside_a_wall, False, way)) == [END_GOAL, INFO, COMMAND]
     evidence = ("pose_tf", 0.6)
     assert kinds(approach.step(0.6, lambda: evidence, False, beside_a_wall, False, way)) == [END_GOAL, VISITED]
@@ -253,10 +253,10 @@ def test_standing_in_the_way_without_a_refuge_stops_the_robot_but_a_visit_still_
 
 def test_waiting_for_a_token_a_robot_in_the_way_drives_to_the_refuge_once_and_stands_after():
     standby = Standby()
-    assert standby.step(None) == [] and standby.step((GO_ON, None, None)) == []
-    orders = standby.step((DRIVE, (1.0, 2.0), "tb3_0"))
+    assert standby.step(None) == [] and standby.step((GO_ON, None, None, "tb3_0 has passed")) == []
+    orders = standby.step((DRIVE, (1.0, 2.0), "tb3_0", None))
     assert kinds(orders) == [INFO, SEND_GOAL] and orders[1] == (SEND_GOAL, (1.0, 2.0)) and "tb3_0" in orders[0][1]
-    assert standby.step((DRIVE, (1.0, 2.0), "tb3_0")) == []     # move_base is on it
-    assert standby.step((STAND, None, "tb3_0")) == []
-    assert kinds(standby.step((GO_ON, None, None))) == [END_GOAL, INFO]
+    assert standby.step((DRIVE, (1.0, 2.0), "tb3_0", None)) == []     # move_base is on it
+    assert standby.step((STAND, None, "tb3_0", None)) == []
+    assert kinds(standby.step((GO_ON, None, None, "tb3_0 has passed"))) == [END_GOAL, INFO]
     assert standby.step(None) == []

@@ -48,6 +48,36 @@ def test_a_robot_driving_ahead_the_same_way_is_followed_not_given_way_by():
     assert yields_to("tb3_1", turning_back.position, turning_back.plan, [behind], 1.0, 0.3, 2.0, 0.25) is behind
 
 
+def test_a_robot_does_not_give_way_to_a_mate_that_gives_way_to_it():
+    # tb3_0 drives to its refuge past tb3_1, head-on: by the plans alone tb3_1, the later name, gives way.
+    to_refuge = Mate("tb3_0", (1.6, 0.15), line(1.6, 2.6), giving_way=("tb3_1", 5.0))
+    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [to_refuge], 1.0, 0.3, 2.0, 0.25) is None
+    to_another = Mate("tb3_0", (1.6, 0.15), line(1.6, 2.6), giving_way=("tb3_2", 5.0))
+    assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [to_another], 1.0, 0.3, 2.0, 0.25) is to_another
+
+
+def test_of_two_giving_way_to_each_other_the_later_to_begin_drives_on_at_one_time_the_earlier_name():
+    def giving_way(me, since, mate):
+        rule = GiveWay(me, meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0)
+        assert rule.step(since, (2.0, 0.15), line(2.0, 0.2), [mate], lambda mate: (2.65, 0.8)) == DRIVE
+        return rule
+    earlier = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8), giving_way=("tb3_1", 4.0))
+    rule = giving_way("tb3_1", 5.0, Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8)))
+    assert rule.step(5.5, (2.1, 0.3), [], [earlier], None) == GO_ON and rule.mate is None
+    assert rule.ended == "tb3_0 gives way to this robot"
+    later = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8), giving_way=("tb3_1", 6.0))
+    rule = giving_way("tb3_1", 5.0, Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8)))
+    assert rule.step(6.5, (2.1, 0.3), [], [later], None) == DRIVE and rule.mate == "tb3_0"
+    # At one time: tb3_1, the later name, goes on giving way; tb3_0 drives on.
+    at_once = Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8), giving_way=("tb3_1", 5.0))
+    rule = giving_way("tb3_1", 5.0, Mate("tb3_0", (1.2, 0.15), line(1.2, 3.8)))
+    assert rule.step(5.5, (2.1, 0.3), [], [at_once], None) == DRIVE
+    rule = GiveWay("tb3_0", meet_distance=1.0, clearance=0.3, horizon=2.0, max_wait=30.0)
+    rule.mate, rule.since, rule.refuge = "tb3_1", 5.0, (0.5, 0.8)
+    assert rule.step(5.5, (1.2, 0.15), [], [Mate("tb3_1", (2.0, 0.15), line(2.0, 0.2), ("tb3_0", 5.0))],
+                     None) == GO_ON
+
+
 def test_robots_apart_or_out_of_each_others_way_drive_on():
     far = Mate("tb3_0", (0.2, 0.15), line(0.2, 3.8))
     assert yields_to("tb3_1", (2.0, 0.15), line(2.0, 0.2), [far], 1.0, 0.3, 2.0, 0.25) is None
