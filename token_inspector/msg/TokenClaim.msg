@@ -5,6 +5,7 @@
 uint8 APPROACHING=0   # the token is this robot's goal: the others leave it
 uint8 VISITED=1       # the robot has been on the token: done for the whole team
 uint8 RELEASED=2      # the robot no longer approaches it (unreachable for it, or outranked)
+uint8 WITHDRAWN=3     # the team planner (central) has taken it from the robot for another: it asks again
 
 # stamp: when the claim was made (kept when it is repeated). Of two robots approaching the same
 # token the earlier claim keeps it; of two made at the same time, the robot whose name sorts first.

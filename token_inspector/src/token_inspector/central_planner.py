@@ -3,12 +3,18 @@
 One planner for the whole team answers each robot's request for its next
 token (``next_goal``) from routes for all robots (team_plan.plan_routes)
 planned at that moment from real path lengths, each robot's own planner's
-from its pose. Every request replans, so a visit, a failure or a lost robot
-changes the routes from the next request on; a robot keeps the goal it
-drives to. The robots that count are the ones heard from (a request, a
-claim) within ``lapse`` seconds: a silent robot's goal goes to the others.
-The planner hears the team's claims (team_claims) to learn visits, goals
-and failures: a robot that released a token is not sent there again.
+from its pose. Every request replans, so a visit, a failure, a lost robot or
+one that has just localized changes the routes from the next request on. A
+robot keeps the goal it drives to, unless the asking robot's route takes it
+and that shortens the plan by more than ``takeover_gain`` m: then the planner
+says so (``withdraw``, a WITHDRAWN claim) and the robot asks again (measured
+on the lab world: a robot kept a goal 20 m away that a team mate localized
+4 s later passed 6 m from, and the team's last visit came 60 s late).
+The robots that count are the ones heard from (a request, a claim) within
+``lapse`` seconds: a silent robot's goal goes to the others. The planner
+hears the team's claims (team_claims) to learn visits, goals and failures:
+a robot that released a token is not sent there again, but for one taken
+from it.
 """
 import math
 import threading
@@ -23,16 +29,21 @@ class CentralPlanner(object):
     each other and found flags; the robots' schedulers write the token file). claims:
     team_claims.TeamClaims of no robot. pose(robot): its (x, y) on the map or None.
     path_length(robot, x, y, name): length from (x, y) to token name by that robot's
-    planner (ValueError when there is none). clock(): the node's time."""
+    planner (ValueError when there is none). clock(): the node's time. withdraw(robot,
+    token): say that token is no longer robot's goal (it must not call back into this object)."""
 
-    def __init__(self, scheduler, claims, pose, path_length, clock):
+    def __init__(self, scheduler, claims, pose, path_length, clock, withdraw=lambda robot, token: None,
+                 takeover_gain=2.0):
         self.scheduler = scheduler
         self.claims = claims
         self.pose = pose
         self.path_length = path_length
         self.clock = clock
+        self.withdraw = withdraw
+        self.takeover_gain = float(takeover_gain)
         self.routes = {}            # robot -> the token names of its route in the latest plan
-        self._goals = {}            # robot -> the token it was given and has not reported on
+        self._goals = {}            # robot -> the token it was given and has not reported on (None: taken)
+        self._taken = {}            # robot -> the goal taken from it, until it releases that
         self._failed = set()        # (robot, token) it released
         self._lock = threading.Lock()
 
@@ -42,7 +53,9 @@ class CentralPlanner(object):
             self.claims.hear(robot, token, state, since, self.clock())
             if state == VISITED:
                 mark_found_by_another(self.scheduler, token)
-            if state == RELEASED:
+            if state == RELEASED and self._taken.get(robot) == token:
+                del self._taken[robot]
+            elif state == RELEASED:
                 self._failed.add((robot, token))
             if state in (VISITED, RELEASED) and self._goals.get(robot) == token:
                 del self._goals[robot]
@@ -60,6 +73,7 @@ class CentralPlanner(object):
                 self.claims.hear(robot, id_found, VISITED, now, now)
             self.claims.heard_from(robot, now)
             self._goals.pop(robot, None)
+            self._taken.pop(robot, None)
             remaining = self.scheduler.remaining()
             if not remaining:
                 return None
@@ -69,14 +83,32 @@ class CentralPlanner(object):
             held = self.claims.held(now)
             fixed = [None] + [index.get(self._goals.get(other, held.get(other))) for other in team[1:]]
             start = [[self._length(member, token) for token in remaining] for member in team]
-            routes = team_plan.plan_routes(start, self.scheduler.costs_between(remaining), fixed)
+            routes, taken = self._plan(start, self.scheduler.costs_between(remaining), fixed)
             self.routes = dict((member, [remaining[k].name for k in route]) for member, route in zip(team, routes))
+            if taken is not None:
+                victim, token = team[taken], remaining[fixed[taken]].name
+                self._goals[victim], self._taken[victim] = None, token
+                self.withdraw(victim, token)
             if routes[0]:
                 self._goals[robot] = remaining[routes[0][0]].name
                 return self._goals[robot]
             if any(k is not None for k in fixed) or len(team_plan.unassignable(start, fixed)) < len(remaining):
                 return WAIT
             return None
+
+    def _plan(self, start, costs, fixed):
+        """(routes, None) with every other robot's goal kept, or (routes, r) with the asking robot
+        (index 0) taking robot r's goal into its route, when that plan is shorter by takeover_gain."""
+        routes = team_plan.plan_routes(start, costs, fixed)
+        best, bar = (routes, None), team_plan.plan_cost(routes, start, costs) - self.takeover_gain
+        for r, goal in enumerate(fixed):
+            if goal is None or not math.isfinite(bar):
+                continue
+            freed = team_plan.plan_routes(start, costs, fixed[:r] + [None] + fixed[r + 1:])
+            cost = team_plan.plan_cost(freed, start, costs)
+            if goal in freed[0] and cost < bar:
+                best, bar = (freed, r), cost
+        return best
 
     def _length(self, robot, token):
         if (robot, token.name) in self._failed:

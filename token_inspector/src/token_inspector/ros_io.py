@@ -73,7 +73,8 @@ class Senses(object):
     space the approach points are taken from. The wall followers drive on the
     private ``~drive_scan`` topic while it is fresh (a team robot's scan with its
     team mates in it), else on ``scan``. ``tokens_left`` is the scheduler's count of
-    tokens still to visit (None before it came). A token_detector.input_watch.RobotInputs
+    tokens still to visit (None before it came); ``withdrawn`` the latest (token, time)
+    its ``goal_withdrawn`` said the team took from this robot. A token_detector.input_watch.RobotInputs
     of the input_watch parameters hears of every scan, pose and Pixy
     message; a scan it finds unusable goes nowhere else.
     """
@@ -87,6 +88,7 @@ class Senses(object):
         self.drive_scan = None
         self.free_space = None     # GeodesicMap of the latest map: where the robot's centre may go
         self.tokens_left = None
+        self.withdrawn = None
         rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=SCANS_KEPT)
         drive_scan = rospy.get_param("~drive_scan", "")   # a team robot's: its team mates in it
         if drive_scan:
@@ -96,9 +98,17 @@ class Senses(object):
         rospy.Subscriber("my_pixy/block_data", PixyData, self.on_pixy, queue_size=50)
         rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
         rospy.Subscriber("tokens_left", UInt32, self.on_tokens_left, queue_size=1)
+        rospy.Subscriber("goal_withdrawn", TokenClaim, self.on_withdrawn, queue_size=5)
 
     def on_tokens_left(self, msg):
         self.tokens_left = msg.data
+
+    def on_withdrawn(self, msg):
+        self.withdrawn = (msg.token, msg.header.stamp.to_sec())
+
+    def withdrawn_since(self, name, since):
+        """Has the team taken token name from this robot at time since or later?"""
+        return self.withdrawn is not None and self.withdrawn[0] == name and self.withdrawn[1] >= since
 
     def wait_for_scan(self):
         while self.scan is None and not rospy.is_shutdown():
@@ -332,6 +342,10 @@ class Schedule(object):
             self._report = answer.id
             yield answer.id, (answer.x, answer.y)
 
+    def withdrawn(self):
+        """The token asked for last went to a team mate: the next request reports nothing."""
+        self._report = NOTHING_FOUND
+
     def skip(self, name, tried):
         """Report token name, tried for ``tried`` s, unreachable instead of found."""
         self._report = NOTHING_FOUND
@@ -366,7 +380,9 @@ def team_schedule(scheduler, node):
     """scheduler in a team (team_claims.TeamSchedule) when the private ~team_claims names a
     TokenClaim topic, else None: claims published there and heard from there, the held claim
     and the visits repeated every ~claim_period s, the tokens shared by ~coordination (for
-    central, from the ~team_planner service). ~robot (the namespace) names this robot."""
+    central, from the ~team_planner service; a goal the planner takes for another robot is
+    said on ``goal_withdrawn``, a TokenClaim, to the inspector). ~robot (the namespace) names
+    this robot."""
     topic = rospy.get_param("~team_claims", "")
     if not topic:
         return None
@@ -384,12 +400,19 @@ def team_schedule(scheduler, node):
     # The inspector is running while its (latched) phase publisher is connected: a killed node's
     # connection drops, and a restarted one connects again.
     inspector = rospy.Subscriber(rospy.get_param("~inspector_phase", "inspector/phase"), String, lambda _: None)
+    withdrawn = rospy.Publisher("goal_withdrawn", TokenClaim, queue_size=5)
+
+    def withdraw(token):
+        rospy.loginfo("%s: the team planner has given token %d to a team mate", node, token)
+        claim = TokenClaim(robot=robot, token=token, state=TokenClaim.WITHDRAWN)
+        claim.header.stamp = rospy.Time.now()
+        withdrawn.publish(claim)
     team = TeamSchedule(scheduler, TeamClaims(robot, rospy.get_param("~claim_lapse", 10.0)), say, rospy.get_time,
                         rospy.sleep, settle=rospy.get_param("~claim_settle", 1.0), wait=period,
                         running=lambda: not rospy.is_shutdown(), coordination=coordination,
                         assign=functools.partial(planner_client, rospy.get_param("~team_planner", "/team/next_goal"),
                                                  robot, node),
-                        inspector_alive=lambda: inspector.get_num_connections() > 0)
+                        inspector_alive=lambda: inspector.get_num_connections() > 0, withdrawn=withdraw)
     rospy.Subscriber(topic, TokenClaim, lambda claim: team.hear(claim.robot, claim.token, claim.state,
                                                                 claim.header.stamp.to_sec()), queue_size=50)
     rospy.Timer(rospy.Duration(period), lambda _: team.repeat())

@@ -17,6 +17,9 @@ robot. The COORDINATIONS:
   may stop, and then the token is this one's;
 - ``central`` (option 3): the team's planner (central_planner) gives each
   robot its next token; the robot waits while the planner has none for it.
+  The planner may take a robot's goal for another (a WITHDRAWN claim in that
+  robot's name): the robot's scheduler lets it go and tells its inspector,
+  which asks for another.
 """
 
 import threading
@@ -24,7 +27,7 @@ import threading
 from token_inspector.schedule import NOTHING_FOUND, ScheduleError
 from token_inspector.teammates import heard_within
 
-APPROACHING, VISITED, RELEASED = 0, 1, 2    # TokenClaim's states
+APPROACHING, VISITED, RELEASED, WITHDRAWN = 0, 1, 2, 3    # TokenClaim's states
 COORDINATIONS = ("found", "claims", "central")
 WAIT = "wait"       # the central planner's answer when it has no token for a robot now
 
@@ -48,10 +51,12 @@ class TeamClaims(object):
         self._heard = {}            # robot -> time its latest word (a claim, a request) arrived
 
     def hear(self, robot, token, state, since, heard_at):
-        """One claim; True when it tells of a visit not known before. A robot's own claims are ignored."""
+        """One claim; True when it tells of a visit not known before. A robot's own claims are ignored,
+        and a WITHDRAWN one (the planner's word) is no sign of its robot's life."""
         if robot == self.me:
             return False
-        self.heard_from(robot, heard_at)
+        if state != WITHDRAWN:
+            self.heard_from(robot, heard_at)
         if state == APPROACHING:
             self._approaching[robot] = (token, since)
         elif self._approaching.get(robot, (None,))[0] == token:
@@ -98,13 +103,14 @@ class TeamSchedule(object):
     running() False ends a wait (shutdown); assign(id_found), for
     ``central``: the planner's next token for this robot (a name, WAIT, or
     None when the team is done); inspector_alive(): is this robot's inspector
-    running (``repeat`` says nothing while not). The methods may be called from several
-    threads: they take one lock, which next_goal lets go of while it
-    listens or waits.
+    running (``repeat`` says nothing while not); withdrawn(token): the planner has
+    taken token, this robot's goal, for another (it must not call back into this
+    object). The methods may be called from several threads: they take one lock,
+    which next_goal lets go of while it listens or waits.
     """
 
     def __init__(self, scheduler, claims, say, clock, sleep, settle=1.0, wait=1.0, running=lambda: True,
-                 coordination="claims", assign=None, inspector_alive=lambda: True):
+                 coordination="claims", assign=None, inspector_alive=lambda: True, withdrawn=lambda token: None):
         if coordination not in COORDINATIONS:
             raise ValueError("unknown coordination %r (use one of %s)" % (coordination, ", ".join(COORDINATIONS)))
         if coordination == "central" and assign is None:
@@ -118,6 +124,7 @@ class TeamSchedule(object):
         self.running = running
         self.assign = assign
         self.inspector_alive = inspector_alive
+        self.withdrawn = withdrawn
         self._choose = {"found": self._own_choice, "claims": self._claimed_choice,
                         "central": self._assigned}[coordination]
         self.claim = None           # (token, since) this robot holds
@@ -130,6 +137,9 @@ class TeamSchedule(object):
         with self._lock:
             if self.claims.hear(robot, token, state, since, self.clock()):
                 mark_found_by_another(self.scheduler, token)
+            if state == WITHDRAWN and robot == self.claims.me and self.claim is not None and self.claim[0] == token:
+                self.claim = None   # the planner's word: no release to say
+                self.withdrawn(token)
 
     def next_goal(self, robot_xy, id_found):
         """Mark id_found visited and return the next token this robot may have, claimed; None

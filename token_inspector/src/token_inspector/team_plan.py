@@ -122,15 +122,20 @@ def plan_routes(start_costs, costs, fixed, exact_limit=tour.EXACT_LIMIT):
     return routes
 
 
+def plan_cost(routes, start_costs, costs):
+    """What plan_routes minimises: the longest route's length, and TOTAL_WEIGHT of the total."""
+    lengths = [tour.tour_length(route, start_costs[r], costs) for r, route in enumerate(routes)]
+    return max(lengths) + TOTAL_WEIGHT * sum(lengths)
+
+
 def _cheapest_insertion(routes, token, start_costs, costs, fixed):
     """routes with token put where the longest route grows least, then the total."""
     best = None
     for r, route in enumerate(routes):
         for place in range(1 if fixed[r] is not None else 0, len(route) + 1):
-            candidate = route[:place] + [token] + route[place:]
-            lengths = [tour.tour_length(candidate if j == r else other, start_costs[j], costs)
-                       for j, other in enumerate(routes)]
-            key = max(lengths) + TOTAL_WEIGHT * sum(lengths)
+            candidate = [route[:place] + [token] + route[place:] if j == r else other
+                         for j, other in enumerate(routes)]
+            key = plan_cost(candidate, start_costs, costs)
             if best is None or key < best[0]:
-                best = (key, r, candidate)
-    return [best[2] if j == best[1] else route for j, route in enumerate(routes)]
+                best = (key, candidate)
+    return best[1]

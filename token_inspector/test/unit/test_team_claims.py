@@ -6,7 +6,7 @@ import time
 
 from map_files.token_file import Token
 from token_inspector.schedule import Scheduler
-from token_inspector.team_claims import APPROACHING, RELEASED, VISITED, WAIT, TeamClaims, TeamSchedule
+from token_inspector.team_claims import APPROACHING, RELEASED, VISITED, WAIT, WITHDRAWN, TeamClaims, TeamSchedule
 
 LAPSE = 10.0
 
@@ -155,6 +155,23 @@ def test_central_takes_the_planners_token_and_waits_while_it_has_none():
     assert team.time == 2 * schedule.wait
     assert team.said == [('tb3_0', 3, VISITED), ('tb3_0', 4, APPROACHING)] and schedule.claim[0] == 4
     assert schedule.next_goal(lambda: (4.0, 0.0), 4) is None
+
+
+def test_central_lets_a_goal_the_planner_withdrew_go_and_tells_its_inspector():
+    team = Team(['tb3_0', 'tb3_1'], coordination="central", assign=lambda id_found: 4)
+    withdrawn = []
+    schedule = team.schedules['tb3_0']
+    schedule.withdrawn = withdrawn.append
+    assert schedule.next_goal(lambda: (0.0, 0.0), -1).name == 4
+    schedule.hear('tb3_0', 5, WITHDRAWN, 1.0)           # not its goal
+    team.schedules['tb3_1'].hear('tb3_0', 4, WITHDRAWN, 1.0)    # another robot's goal: nothing to do there
+    assert withdrawn == [] and schedule.claim[0] == 4
+    schedule.hear('tb3_0', 4, WITHDRAWN, 1.0)
+    assert withdrawn == [4] and schedule.claim is None
+    team.said = []
+    schedule.repeat()
+    assert team.said == [], "nothing to repeat, and no release: the planner knows"
+    assert 4 not in team.schedules['tb3_1'].claims.taken(team.time)
 
 
 def test_without_its_inspector_a_robot_releases_its_claim_and_falls_silent():
