@@ -42,8 +42,8 @@ class CentralPlanner(object):
         self.withdraw = withdraw
         self.takeover_gain = float(takeover_gain)
         self.routes = {}            # robot -> the token names of its route in the latest plan
-        self._goals = {}            # robot -> the token it was given and has not reported on (None: taken)
-        self._taken = {}            # robot -> the goal taken from it, until it releases that
+        self._goals = {}            # robot -> the token it was given and has not reported on
+        self._taken = {}            # robot -> the goal taken from it, until it asks again or releases that
         self._failed = set()        # (robot, token) it released
         self._lock = threading.Lock()
 
@@ -81,13 +81,16 @@ class CentralPlanner(object):
                                     if other != robot and self.pose(other) is not None)
             index = dict((token.name, k) for k, token in enumerate(remaining))
             held = self.claims.held(now)
-            fixed = [None] + [index.get(self._goals.get(other, held.get(other))) for other in team[1:]]
+            # A robot whose goal was taken drives on to it until it hears: its claim still holds it.
+            fixed = [None] + [None if other in self._taken else index.get(self._goals.get(other, held.get(other)))
+                              for other in team[1:]]
             start = [[self._length(member, token) for token in remaining] for member in team]
             routes, taken = self._plan(start, self.scheduler.costs_between(remaining), fixed)
             self.routes = dict((member, [remaining[k].name for k in route]) for member, route in zip(team, routes))
             if taken is not None:
                 victim, token = team[taken], remaining[fixed[taken]].name
-                self._goals[victim], self._taken[victim] = None, token
+                del self._goals[victim]
+                self._taken[victim] = token
                 self.withdraw(victim, token)
             if routes[0]:
                 self._goals[robot] = remaining[routes[0][0]].name
@@ -101,8 +104,10 @@ class CentralPlanner(object):
         (index 0) taking robot r's goal into its route, when that plan is shorter by takeover_gain."""
         routes = team_plan.plan_routes(start, costs, fixed)
         best, bar = (routes, None), team_plan.plan_cost(routes, start, costs) - self.takeover_gain
+        if not math.isfinite(bar):
+            return best
         for r, goal in enumerate(fixed):
-            if goal is None or not math.isfinite(bar):
+            if goal is None:
                 continue
             freed = team_plan.plan_routes(start, costs, fixed[:r] + [None] + fixed[r + 1:])
             cost = team_plan.plan_cost(freed, start, costs)

@@ -394,9 +394,7 @@ def team_schedule(scheduler, node):
     publisher = rospy.Publisher(topic, TokenClaim, queue_size=50)
 
     def say(token, state, since):
-        claim = TokenClaim(robot=robot, token=token, state=state)
-        claim.header.stamp = rospy.Time.from_sec(since)
-        publisher.publish(claim)
+        publisher.publish(token_claim(robot, token, state, since))
     # The inspector is running while its (latched) phase publisher is connected: a killed node's
     # connection drops, and a restarted one connects again.
     inspector = rospy.Subscriber(rospy.get_param("~inspector_phase", "inspector/phase"), String, lambda _: None)
@@ -404,9 +402,7 @@ def team_schedule(scheduler, node):
 
     def withdraw(token):
         rospy.loginfo("%s: the team planner has given token %d to a team mate", node, token)
-        claim = TokenClaim(robot=robot, token=token, state=TokenClaim.WITHDRAWN)
-        claim.header.stamp = rospy.Time.now()
-        withdrawn.publish(claim)
+        withdrawn.publish(token_claim(robot, token, TokenClaim.WITHDRAWN, rospy.get_time()))
     team = TeamSchedule(scheduler, TeamClaims(robot, rospy.get_param("~claim_lapse", 10.0)), say, rospy.get_time,
                         rospy.sleep, settle=rospy.get_param("~claim_settle", 1.0), wait=period,
                         running=lambda: not rospy.is_shutdown(), coordination=coordination,
@@ -417,6 +413,13 @@ def team_schedule(scheduler, node):
                                                                 claim.header.stamp.to_sec()), queue_size=50)
     rospy.Timer(rospy.Duration(period), lambda _: team.repeat())
     return team
+
+
+def token_claim(robot, token, state, since):
+    """The TokenClaim of robot's word state on token, stamped since (s)."""
+    claim = TokenClaim(robot=robot, token=token, state=state)
+    claim.header.stamp = rospy.Time.from_sec(since)
+    return claim
 
 
 def planner_client(service, robot, node, id_found):
