@@ -11,15 +11,13 @@ base_global_planner: global_planner/GlobalPlanner   # (seed)
 # (succeeded of 4): TurtleBot3's and the seed's parameters 0; global cost_scaling_factor 20
 # alone 2; with the map in the local costmap too 2; with forward_point_distance 0.1 as well 4
 # (in 35-50 s).
-# - The seed's global cost_scaling_factor 80 drops the cost to nothing 5 cm beyond the inscribed
-#   band, so GlobalPlanner led the plan round a wall end as close as the band lets it. 20 is still
-#   steep at the band (34 at 10 cm beyond it) and keeps the plan farther off a wall end.
-# - The global costmap's robot is a disc of the Burger's turning radius (0.105 m, the rear corners;
-#   the pathfinder's robot_radius) instead of the seed's footprint: a polygon's inscribed radius
-#   is its nearest edge, the front one at 2.5 cm, so GlobalPlanner took cells 3 cm from a wall as
-#   passable, and where that cut a room's way round a wall end from 12.6 m to 3 m it flipped
-#   between the two at 1-2 Hz while the robot stood (lab world, room at (3.0, 2.7)). The local
-#   costmap keeps the footprint: DWA checks each trajectory with the robot's real outline.
+# - The seed's global cost_scaling_factor 80 drops the cost to nothing 5 cm from a wall, and the
+#   footprint's inscribed radius is its front edge (2.5 cm), so GlobalPlanner led the plan 2 cm
+#   past a wall end, where the Burger (18 cm wide) cannot go. 20 is still steep at the walls
+#   (187 at 5 cm) and keeps the plan about 20 cm off a wall end. A disc of the Burger's 0.105 m
+#   as the global robot (542c91c, reverted) kept a plan off a wall end it squeezed round, but
+#   widens the band of every scanned obstacle too: a team mate, and the walls of a bent
+#   gmapping map, which lie up to 0.19 m from the mapped ones.
 # - The local costmap takes the map's walls too: from scans alone a thin wall seen at a glancing
 #   angle has gaps, and DWA's distances to the path and its goal leak through them.
 # - DWA scores a point forward_point_distance ahead of each trajectory (TurtleBot3: 0.325 m);
@@ -36,8 +34,7 @@ global_costmap:
   transform_tolerance: 1.0       # TurtleBot3: 0.5
   inflation_radius: 0.5          # (seed)
   cost_scaling_factor: 20.0      # (seed: 80)
-  footprint: "[]"                # (seed: the local costmap's); "[]": costmap_2d takes robot_radius
-  robot_radius: 0.105
+  footprint: [[-0.087, -0.057], [-0.087, 0.057], [0.025, 0.092], [0.025, -0.092]]   # (seed)
 local_costmap:
   transform_tolerance: 1.0       # TurtleBot3: 0.5
   inflation_radius: 1.0          # (seed)
