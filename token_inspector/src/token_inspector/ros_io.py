@@ -522,16 +522,16 @@ class MoveBaseClient(object):
                               feedback_cb=functools.partial(self._on_feedback, seq))
 
     def route(self, target):
-        """move_base's plan (N x 2, map) from the robot to the map (x, y) target; empty when it has none
-        (no path, or a goal still active: make_plan only plans for an idle move_base)."""
+        """move_base's plan (N x 2, map) from the robot to the map (x, y) target, empty when there is
+        no path; None when make_plan answers with an error (move_base plans for others only while
+        it has no active goal) or is not there."""
         # An empty start frame: from the robot's pose in move_base's global costmap.
         goal = pose_stamped((target[0], target[1], 0.0), self.frame_id, rospy.Time.now())
         try:
             plan = self.make_plan(start=PoseStamped(), goal=goal, tolerance=0.0).plan
         except (rospy.ServiceException, rospy.ROSException) as error:
-            rospy.loginfo("inspector: no route from move_base's make_plan (%s); move_base starts as the robot stands",
-                          error)
-            return ()
+            rospy.logdebug("inspector: no route from move_base's make_plan: %s", error)
+            return None
         return [(p.pose.position.x, p.pose.position.y) for p in plan.poses]
 
     def retire(self):

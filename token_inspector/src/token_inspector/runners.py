@@ -236,27 +236,43 @@ class FaceRoute(object):
     Burger, the camera looks ahead). So the robot first faces the point
     lookahead m along move_base's plan, turning as TurnTowardsGoal does
     (the way round whose sweep is clear, none without one); with no plan,
-    move_base starts from the robot's heading as it is.
+    move_base starts from the robot's heading as it is. move_base plans
+    for no one else while a goal is active, and a goal just cancelled may
+    still be (9 times in ten runs on the lab world): the route is
+    asked for again each step, at most tries times.
 
-    route(goal): move_base's plan (N x 2, map) from the robot to goal (x, y), empty without one.
+    route(goal): move_base's plan (N x 2, map) from the robot to goal (x, y), empty without
+    one; None while move_base cannot plan for others.
     tolerance: rad off the nose the route's start may lie when move_base takes over.
     """
 
-    def __init__(self, route, tolerance=0.5, lookahead=0.4, turn_check=None):
+    def __init__(self, route, tolerance=0.5, lookahead=0.4, tries=10, turn_check=None):
         self.route = route
         self.lookahead = float(lookahead)
+        self.tries = int(tries)
         self.target = Target()
         self.target.aligned = True
         self.turn = TurnTowardsGoal(self.target, tolerance, turn_check=turn_check)
+        self.goal, self.asked = None, 0
 
     def start(self, goal):
         """A new try for goal (x, y): ask for its route."""
-        self.target.xy = point_along(self.route(goal), self.lookahead)
-        self.target.aligned = self.target.xy is None
+        self.goal, self.asked = goal, 0
+        self._ask()
+
+    def _ask(self):
+        plan = self.route(self.goal)
+        self.asked += 1
+        self.target.xy = None if plan is None else point_along(plan, self.lookahead)
+        self.target.aligned = self.target.xy is None and (plan is not None or self.asked >= self.tries)
 
     def step(self, percepts):
         """(linear, angular) of the turn, or None once move_base may take over."""
         self.target.obstacles = percepts.obstacles
+        if self.target.xy is None and not self.target.aligned:
+            self._ask()
+            if self.target.xy is None and not self.target.aligned:
+                return 0.0, 0.0
         if self.turn.applicable(percepts):
             command = self.turn.act(percepts)
             if not self.target.aligned:

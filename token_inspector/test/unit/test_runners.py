@@ -255,3 +255,15 @@ def test_face_route_does_not_turn_between_two_walls_it_would_sweep():
     between = Percepts(pose=(0.0, 0.0, 0.0))
     between.obstacles = np.vstack([wall_along(-0.13), wall_along(0.13)])
     assert face.step(between) is None       # move_base starts as the robot stands
+
+
+def test_face_route_asks_again_while_move_base_still_ends_the_last_goal_then_gives_up():
+    answers = [None, None, u_turn((1.0, 1.0))]
+    face = FaceRoute(lambda goal: answers.pop(0), tries=3)
+    face.start((1.0, 1.0))
+    assert face.step(Percepts(pose=(0.0, 0.0, 0.0))) == (0.0, 0.0)   # asked twice: stand
+    linear, angular = face.step(Percepts(pose=(0.0, 0.0, 0.0)))       # the route: turn
+    assert linear == 0.0 and abs(angular) > 0.0
+    busy = FaceRoute(lambda goal: None, tries=2)
+    busy.start((1.0, 1.0))
+    assert busy.step(Percepts(pose=(0.0, 0.0, 0.0))) is None           # no route after 2 tries: move_base
