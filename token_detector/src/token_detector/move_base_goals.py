@@ -20,9 +20,8 @@ class ActionlibSendRaceFilter(logging.Filter):
     the goal went out. When the server's status, with the goal ACTIVE,
     arrives before that, the client logs this error and drops the
     transition (ros/actionlib#206, still so in Noetic's 1.14). Measured here
-    once in about ten goals. Neither node needs the ACTIVE transition: the
-    inspector follows its goals by their feedback and done callbacks,
-    MoveBaseGoals polls the state, which the next status message sets.
+    once in about ten goals. MoveBaseGoals does not need the ACTIVE
+    transition: it polls the state, which the next status message sets.
     """
     MESSAGE = "Got a transition callback on a goal handle that we're not tracking"
 

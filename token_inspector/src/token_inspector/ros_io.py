@@ -5,7 +5,6 @@ package; what it says to other nodes goes through here, so that the node
 reads as the mission's steps.
 """
 import functools
-import logging
 import re
 import threading
 
@@ -27,7 +26,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
 from map_files.token_file import write_tokens
-from token_detector.move_base_goals import ActionlibSendRaceFilter, move_base_goal
+from token_detector.move_base_goals import move_base_goal
 from token_detector.input_watch import RobotInputs
 from token_detector.percepts import percepts_from_scan
 from token_detector.pixy_detector import blocks_of
@@ -488,6 +487,13 @@ class MoveBaseClient(object):
     node's control loop holds it while it steps the runner); each feedback
     pose goes to the visit evidence (visit.Evidence) as source FEEDBACK,
     which a new goal clears.
+
+    Each goal has its own handle (actionlib.ActionClient), not the one
+    state that SimpleActionClient shares between its goals: there a done
+    callback waiting for lock while the control loop sends the next goal
+    marks the new goal done, so that its own result is never handed on
+    (measured: actionlib's "Received comm state ACTIVE when in simple state
+    DONE" in phase2_tf_delay.test, once the loop took longer per step).
     """
 
     def __init__(self, runner, lock, evidence, frame_id="map"):
@@ -495,8 +501,9 @@ class MoveBaseClient(object):
         self.lock = lock
         self.evidence = evidence
         self.frame_id = frame_id
-        self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
-        logging.getLogger("rosout").addFilter(ActionlibSendRaceFilter())
+        self.client = actionlib.ActionClient("move_base", MoveBaseAction)
+        # Held: actionlib follows a goal only while its handle lives.
+        self.handle = None
         self.seq = 0
         # move_base drives on to a goal whose client has gone: a stopped inspector's robot would
         # go and stand on the token it was after, where no team mate can visit it.
@@ -513,19 +520,21 @@ class MoveBaseClient(object):
             seq = self.seq
             self.evidence.forget(FEEDBACK)
             self.runner.sent(rospy.get_time())
-        self.client.send_goal(move_base_goal((target[0], target[1], 0.0), self.frame_id, rospy.Time.now()),
-                              done_cb=functools.partial(self._on_done, seq),
-                              feedback_cb=functools.partial(self._on_feedback, seq))
+        self.handle = self.client.send_goal(
+            move_base_goal((target[0], target[1], 0.0), self.frame_id, rospy.Time.now()),
+            transition_cb=functools.partial(self._on_transition, seq),
+            feedback_cb=functools.partial(self._on_feedback, seq))
 
     def retire(self):
         """The current goal's callbacks are stale from now on (the caller holds lock)."""
         self.seq += 1
 
     def cancel(self):
-        if self.client.simple_state != actionlib.SimpleGoalState.DONE:
-            self.client.cancel_goal()
+        handle = self.handle
+        if handle is not None and handle.get_comm_state() != actionlib.CommState.DONE:
+            handle.cancel()
 
-    def _on_feedback(self, seq, feedback):
+    def _on_feedback(self, seq, _handle, feedback):
         pose = planar_from_pose(feedback.base_position.pose)
         stamp = feedback.base_position.header.stamp.to_sec()
         with self.lock:
@@ -533,10 +542,13 @@ class MoveBaseClient(object):
                 self.evidence.add_pose(FEEDBACK, stamp, pose)
                 self.runner.on_feedback(pose, stamp)
 
-    def _on_done(self, seq, status, _result):
+    def _on_transition(self, seq, handle):
+        if handle.get_comm_state() != actionlib.CommState.DONE:
+            return
+        succeeded = handle.get_goal_status() == GoalStatus.SUCCEEDED
         with self.lock:
             if seq == self.seq:
-                self.runner.on_result(status == GoalStatus.SUCCEEDED, rospy.get_time())
+                self.runner.on_result(succeeded, rospy.get_time())
 
 
 class Outputs(object):
