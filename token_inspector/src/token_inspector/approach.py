@@ -137,7 +137,7 @@ class TokenApproach(object):
         if action == runners.SEND_GOAL:
             turn = self._face_route(percepts())
             if self.last != runners.SEND_GOAL and turn is not None:
-                orders.append((INFO, "token %d: turning to face move_base's route first" % self.name))
+                orders.append((INFO, "token %d: facing the start of move_base's route before the try" % self.name))
             orders.append((SEND_GOAL, self.target) if turn is None else (COMMAND,) + tuple(turn))
         elif action == runners.RECOVER:
             if self.last != runners.RECOVER:
