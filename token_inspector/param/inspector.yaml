@@ -56,7 +56,7 @@ progress_distance: 0.5        # m
 face_route:
   tolerance: 0.5              # rad
   lookahead: 0.4              # m
-  tries: 10                   # control steps to ask for the route while move_base ends the last goal
+  tries: 30                   # control steps to ask for the route while move_base ends the last goal
 # s on one token, localizing again included, before it goes back to the scheduler as unreachable
 # (skip_token_service: it comes again after the others; 0: never). The longest approach measured
 # on the shipped worlds took 230 s (lab, move_base stalled by two tokens at walls).

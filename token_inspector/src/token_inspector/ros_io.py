@@ -531,8 +531,10 @@ class MoveBaseClient(object):
 
     def route(self, target):
         """move_base's plan (N x 2, map) from the robot to the map (x, y) target, empty when there is
-        no path; None when make_plan answers with an error (move_base plans for others only while
-        it has no active goal) or is not there."""
+        no path; None while move_base still ends this client's last goal, or when make_plan answers
+        with an error (move_base plans for others only while it has no active goal) or is not there."""
+        if self.handle is not None and self.handle.get_comm_state() != actionlib.CommState.DONE:
+            return None
         # An empty start frame: from the robot's pose in move_base's global costmap.
         goal = pose_stamped((target[0], target[1], 0.0), self.frame_id, rospy.Time.now())
         try:

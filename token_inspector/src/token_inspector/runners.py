@@ -238,15 +238,17 @@ class FaceRoute(object):
     (the way round whose sweep is clear, none without one); with no plan,
     move_base starts from the robot's heading as it is. move_base plans
     for no one else while a goal is active, and a goal just cancelled may
-    still be (9 times in ten runs on the lab world): the route is
-    asked for again each step, at most tries times.
+    still be for a while (9 times in ten runs on the lab world; with three
+    robots at 3 x real time on two cores longer than 10 steps, after which
+    DWA backed 12.7 m): the route is asked for again each step, at most
+    tries times.
 
     route(goal): move_base's plan (N x 2, map) from the robot to goal (x, y), empty without
     one; None while move_base cannot plan for others.
     tolerance: rad off the nose the route's start may lie when move_base takes over.
     """
 
-    def __init__(self, route, tolerance=0.5, lookahead=0.4, tries=10, turn_check=None):
+    def __init__(self, route, tolerance=0.5, lookahead=0.4, tries=30, turn_check=None):
         self.route = route
         self.lookahead = float(lookahead)
         self.tries = int(tries)
