@@ -50,13 +50,6 @@ recovery_time: 12.0           # (seed) s of wall following after a move_base fai
 # phase 1's gmapping map of the lab world).
 progress_time: 30.0           # s (0: only move_base's result ends a try)
 progress_distance: 0.5        # m
-# Before each try the robot turns on the spot until the point lookahead m along move_base's plan
-# (its make_plan service) lies within tolerance of its nose (runners.FaceRoute): DWA backs along
-# a route that starts behind the robot, for up to 19 m on the lab world, blind to a team mate.
-face_route:
-  tolerance: 0.5              # rad
-  lookahead: 0.4              # m
-  tries: 30                   # control steps to ask for the route while move_base ends the last goal
 # s on one token, localizing again included, before it goes back to the scheduler as unreachable
 # (skip_token_service: it comes again after the others; 0: never). The longest approach measured
 # on the shipped worlds took 230 s (lab, move_base stalled by two tokens at walls).

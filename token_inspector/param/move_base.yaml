@@ -27,9 +27,6 @@ base_global_planner: global_planner/GlobalPlanner   # (seed)
 #   transform timeout"; its fix is to synchronise the clocks with NTP); with 0.5 s move_base never
 #   started on a 0.5 s lag (tf_delay fault, phase2_tf_delay.test). 1.0 s lets it drive on a lag
 #   below about 0.9 s and still stops it on a robot whose tf has stopped.
-# make_plan (the inspector's route before each goal) would clear the costmaps round the robot,
-# and with them the team mates cut into its scan, until the next scan.
-make_plan_clear_costmap: false   # move_base: true
 global_costmap:
   transform_tolerance: 1.0       # TurtleBot3: 0.5
   inflation_radius: 0.5          # (seed)

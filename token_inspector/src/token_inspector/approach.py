@@ -14,8 +14,7 @@ returns the orders the node carries out, in order:
   once and a standstill; move_base gets the goal again when it sees again;
 - while it gives way to a team mate (give_way): move_base drives it to the
   refuge, where it stands; then on to the token, its failures as they were;
-- ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action, each try
-  sent once the robot faces the start of its route (runners.FaceRoute);
+- ``(SEND_GOAL, target)``, ``(END_GOAL,)``: the move_base action;
 - ``(COMMAND, linear, angular)``: cmd_vel from the wall follower;
 - ``(INFO, text)``, ``(WARN, text)``, ``(DEBUG, text)``: log lines (the first
   step's begin with what ``start`` has to say of the token's approach point).
@@ -58,16 +57,14 @@ class TokenApproach(object):
 
     move_base_runner: a runners.MoveBaseRunner; wall_runner: a runners.WallFollowerRunner;
     give_up_time: s from start to UNREACHED, localizing again included (0: never);
-    look_around: the visit.LookAround that makes sure of a visit by the base's pose;
-    face_route: the runners.FaceRoute turning the robot before each try (None: no turn).
+    look_around: the visit.LookAround that makes sure of a visit by the base's pose.
     """
 
-    def __init__(self, move_base_runner, wall_runner, give_up_time=0.0, look_around=None, face_route=None):
+    def __init__(self, move_base_runner, wall_runner, give_up_time=0.0, look_around=None):
         self.move_base_runner = move_base_runner
         self.wall_runner = wall_runner
         self.give_up_time = float(give_up_time)
         self.look = LookAround() if look_around is None else look_around
-        self.face = runners.FaceRoute(lambda goal: ()) if face_route is None else face_route
         self.name = self.goal = self.target = self.started = None
         self.room = 0.0         # m from the token to the map's walls (0: unknown)
         self.notes = []         # log orders for the next step
@@ -135,10 +132,7 @@ class TokenApproach(object):
             return self._wall_step(percepts())
         orders = [] if action == self.last else [(DEBUG, "token %d: %s" % (self.name, action))]
         if action == runners.SEND_GOAL:
-            turn = self._face_route(percepts())
-            if self.last != runners.SEND_GOAL and turn is not None:
-                orders.append((INFO, "token %d: facing the start of move_base's route before the try" % self.name))
-            orders.append((SEND_GOAL, self.target) if turn is None else (COMMAND,) + tuple(turn))
+            orders.append((SEND_GOAL, self.target))
         elif action == runners.RECOVER:
             if self.last != runners.RECOVER:
                 why = "made no progress" if runner.stalled else "failed"
@@ -157,11 +151,6 @@ class TokenApproach(object):
             self.backup = True
         self.last = action
         return orders
-
-    def _face_route(self, percepts):
-        if self.last != runners.SEND_GOAL:
-            self.face.start(self.target)
-        return self.face.step(percepts)
 
     def _look_step(self, now, on_token, lost, percepts):
         if lost:

@@ -13,10 +13,9 @@ import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from current_pos.msg import PoseTF
-from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Twist
+from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
 from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import OccupancyGrid, Path
-from nav_msgs.srv import GetPlan
 from pixy_msgs.msg import PixyData
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String, UInt32
@@ -25,8 +24,7 @@ from token_inspector.msg import GivingWay, TokenClaim
 from token_inspector.srv import GimmeGoal, SkipToken, TeamGoal, TeamGoalResponse
 from visualization_msgs.msg import Marker, MarkerArray
 
-from current_pos.conversions import (marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform,
-                                     pose_stamped)
+from current_pos.conversions import marker, occupancy_map_from_msg, planar_from_pose, planar_from_transform
 from map_files.token_file import write_tokens
 from token_detector.move_base_goals import move_base_goal
 from token_detector.input_watch import RobotInputs
@@ -488,8 +486,7 @@ class MoveBaseClient(object):
     does not count as a failure of the next. lock guards the runner (the
     node's control loop holds it while it steps the runner); each feedback
     pose goes to the visit evidence (visit.Evidence) as source FEEDBACK,
-    which a new goal clears. ``route`` asks move_base's make_plan service
-    for the plan of a goal before it is sent (runners.FaceRoute).
+    which a new goal clears.
 
     Each goal has its own handle (actionlib.ActionClient), not the one
     state that SimpleActionClient shares between its goals: there a done
@@ -507,7 +504,6 @@ class MoveBaseClient(object):
         self.client = actionlib.ActionClient("move_base", MoveBaseAction)
         # Held: actionlib follows a goal only while its handle lives.
         self.handle = None
-        self.make_plan = rospy.ServiceProxy("move_base/make_plan", GetPlan)
         self.seq = 0
         # move_base drives on to a goal whose client has gone: a stopped inspector's robot would
         # go and stand on the token it was after, where no team mate can visit it.
@@ -528,21 +524,6 @@ class MoveBaseClient(object):
             move_base_goal((target[0], target[1], 0.0), self.frame_id, rospy.Time.now()),
             transition_cb=functools.partial(self._on_transition, seq),
             feedback_cb=functools.partial(self._on_feedback, seq))
-
-    def route(self, target):
-        """move_base's plan (N x 2, map) from the robot to the map (x, y) target, empty when there is
-        no path; None while move_base still ends this client's last goal, or when make_plan answers
-        with an error (move_base plans for others only while it has no active goal) or is not there."""
-        if self.handle is not None and self.handle.get_comm_state() != actionlib.CommState.DONE:
-            return None
-        # An empty start frame: from the robot's pose in move_base's global costmap.
-        goal = pose_stamped((target[0], target[1], 0.0), self.frame_id, rospy.Time.now())
-        try:
-            plan = self.make_plan(start=PoseStamped(), goal=goal, tolerance=0.0).plan
-        except (rospy.ServiceException, rospy.ROSException) as error:
-            rospy.logdebug("inspector: no route from move_base's make_plan: %s", error)
-            return None
-        return [(p.pose.position.x, p.pose.position.y) for p in plan.poses]
 
     def retire(self):
         """The current goal's callbacks are stale from now on (the caller holds lock)."""

@@ -14,8 +14,7 @@ count a failure and let the
 wall follower drive for ``recovery_time`` s, so that the next try starts
 from somewhere else; after ``max_failures`` consecutive failures give up
 on move_base for this goal, and the node runs the ``WallFollowerRunner``
-until the token is visited. Before each try ``FaceRoute`` turns the robot
-on the spot to face the start of move_base's route.
+until the token is visited.
 
 ``WallFollowerRunner`` is an ordered list of behaviours, highest priority
 first, with token_detector.arbiter's lifecycle:
@@ -212,74 +211,6 @@ class TurnTowardsGoal(Behaviour):
                 return limit_command(0.0, self.k_turn * angle)
         self.target.aligned = True
         return 0.0, 0.0
-
-
-def point_along(path, run):
-    """The point run m along a polyline path (N x 2), its end when shorter; None for an empty path."""
-    path = np.asarray(path, dtype=float).reshape(-1, 2)
-    if not len(path):
-        return None
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-    if s[-1] <= run:
-        return tuple(path[-1])
-    return float(np.interp(run, s, path[:, 0])), float(np.interp(run, s, path[:, 1]))
-
-
-class FaceRoute(object):
-    """Before a move_base try, turn on the spot until the route's start lies ahead.
-
-    DWA scores each sampled trajectory by where it ends. With the route
-    behind the robot, backing along it ends nearer the goal than any turn
-    on the spot, and once backing DWA goes on backwards: on the lab world
-    runs of up to 19 m, most begun within a second of a new goal, and a
-    team robot backing into a mate is blind to it (the LiDAR sees no
-    Burger, the camera looks ahead). So the robot first faces the point
-    lookahead m along move_base's plan, turning as TurnTowardsGoal does
-    (the way round whose sweep is clear, none without one); with no plan,
-    move_base starts from the robot's heading as it is. move_base plans
-    for no one else while a goal is active, and a goal just cancelled may
-    still be for a while (9 times in ten runs on the lab world; with three
-    robots at 3 x real time on two cores longer than 10 steps, after which
-    DWA backed 12.7 m): the route is asked for again each step, at most
-    tries times.
-
-    route(goal): move_base's plan (N x 2, map) from the robot to goal (x, y), empty without
-    one; None while move_base cannot plan for others.
-    tolerance: rad off the nose the route's start may lie when move_base takes over.
-    """
-
-    def __init__(self, route, tolerance=0.5, lookahead=0.4, tries=30, turn_check=None):
-        self.route = route
-        self.lookahead = float(lookahead)
-        self.tries = int(tries)
-        self.target = Target()
-        self.target.aligned = True
-        self.turn = TurnTowardsGoal(self.target, tolerance, turn_check=turn_check)
-        self.goal, self.asked = None, 0
-
-    def start(self, goal):
-        """A new try for goal (x, y): ask for its route."""
-        self.goal, self.asked = goal, 0
-        self._ask()
-
-    def _ask(self):
-        plan = self.route(self.goal)
-        self.asked += 1
-        self.target.xy = None if plan is None else point_along(plan, self.lookahead)
-        self.target.aligned = self.target.xy is None and (plan is not None or self.asked >= self.tries)
-
-    def step(self, percepts):
-        """(linear, angular) of the turn, or None once move_base may take over."""
-        self.target.obstacles = percepts.obstacles
-        if self.target.xy is None and not self.target.aligned:
-            self._ask()
-            if self.target.xy is None and not self.target.aligned:
-                return 0.0, 0.0
-        if self.turn.applicable(percepts):
-            command = self.turn.act(percepts)
-            if not self.target.aligned:
-                return command
-        return None
 
 
 class UnlessGoalAhead(Behaviour):

@@ -7,7 +7,7 @@ from token_detector.percepts import Percepts, WallPoint
 from token_inspector.approach import (COMMAND, DEBUG, END_GOAL, INFO, RELOCALIZE, SEND_GOAL, UNREACHED, VISITED,
                                       WARN, Standby, TokenApproach, approach_target)
 from token_inspector.give_way import DRIVE, GO_ON, STAND
-from token_inspector.runners import FaceRoute, MoveBaseRunner, WallFollowerRunner
+from token_inspector.runners import MoveBaseRunner, WallFollowerRunner
 
 GOAL, TARGET = (2.0, 1.0), (2.0, 0.9)
 
@@ -71,26 +71,6 @@ def test_the_goal_goes_to_move_base_once_then_it_drives():
     assert (SEND_GOAL, TARGET) in step(approach, 0.0)
     approach.move_base_runner.sent(0.0)
     assert kinds(step(approach, 0.1)) == []          # move_base drives: nothing to do
-
-
-def test_each_try_goes_to_move_base_once_the_robot_faces_its_route():
-    routes = []
-    def behind(goal):
-        routes.append(goal)
-        return [(0.0, 0.0), (-0.5, 0.0), goal]
-    approach = TokenApproach(MoveBaseRunner(max_failures=3, recovery_time=12.0), WallFollowerRunner(),
-                             face_route=FaceRoute(behind))
-    approach.start(4, GOAL, Open(), 0.0)
-    facing_away = Percepts(pose=(0.0, 0.0, 0.0))
-    facing_route = Percepts(pose=(0.0, 0.0, math.pi))
-    orders = approach.step(0.0, lambda: None, False, lambda: facing_away)
-    assert kinds(orders) == [INFO, COMMAND] and orders[-1][1] == 0.0
-    assert (SEND_GOAL, GOAL) in approach.step(0.1, lambda: None, False, lambda: facing_route)
-    approach.move_base_runner.sent(0.1)
-    approach.move_base_runner.on_result(False, 1.0)
-    approach.step(1.0, lambda: None, False, beside_a_wall)             # the recovery's wall follower
-    orders = approach.step(13.1, lambda: None, False, lambda: facing_away)
-    assert kinds(orders)[-1] == COMMAND and routes == [GOAL, GOAL]      # the next try faces its route again
 
 
 def test_standing_on_the_token_ends_the_goal_and_reports_the_visit():

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from token_detector.percepts import Percepts, WallPoint
-from token_inspector.runners import (GAVE_UP, REACHED, RECOVER, SEND_GOAL, WAIT, FaceRoute, FollowWall,
-                                     MoveBaseRunner, TowardsGoal, TurnTowardsGoal, TurnTowardsWall,
-                                     WallFollowerRunner, phase2_wall_params)
+from token_inspector.runners import (GAVE_UP, REACHED, RECOVER, SEND_GOAL, WAIT, FollowWall, MoveBaseRunner,
+                                     TowardsGoal, TurnTowardsGoal, TurnTowardsWall, WallFollowerRunner,
+                                     phase2_wall_params)
 
 
 def sent_runner(**kwargs):
@@ -224,46 +224,3 @@ def test_wall_follower_runner_does_not_drive_into_a_wall_end_beside_the_front_co
     percepts = Percepts(pose=(0.0, 0.0, 0.0), free_ahead=0.0)
     linear, _ = runner.step(percepts)
     assert linear == 0.0
-
-
-def u_turn(goal):
-    """A plan that leaves a robot at the origin backwards (along -x), then bends round to goal."""
-    return [(-0.1 * i, 0.0) for i in range(8)] + [(-0.7, 0.5), (goal[0], goal[1])]
-
-
-def test_face_route_turns_on_the_spot_to_the_start_of_a_route_behind_the_robot():
-    face = FaceRoute(u_turn, tolerance=0.5, lookahead=0.4)
-    face.start((1.0, 1.0))              # the goal ahead: the route still begins behind
-    assert face.target.xy == pytest.approx((-0.4, 0.0))
-    linear, angular = face.step(Percepts(pose=(0.0, 0.0, 0.0)))
-    assert linear == 0.0 and abs(angular) > 0.0
-    assert face.step(Percepts(pose=(0.0, 0.0, 2.8))) is None     # within 0.5 rad of the route: move_base's turn
-
-
-def test_face_route_leaves_a_robot_facing_its_route_or_without_one_as_it_is():
-    ahead = FaceRoute(lambda goal: [(0.0, 0.0), (0.3, 0.1), goal])
-    ahead.start((1.0, 0.2))
-    assert ahead.step(Percepts(pose=(0.0, 0.0, 0.0))) is None
-    none = FaceRoute(lambda goal: ())
-    none.start((1.0, 0.2))
-    assert none.step(Percepts(pose=(0.0, 0.0, math.pi))) is None
-
-
-def test_face_route_does_not_turn_between_two_walls_it_would_sweep():
-    face = FaceRoute(u_turn)
-    face.start((1.0, 1.0))
-    between = Percepts(pose=(0.0, 0.0, 0.0))
-    between.obstacles = np.vstack([wall_along(-0.13), wall_along(0.13)])
-    assert face.step(between) is None       # move_base starts as the robot stands
-
-
-def test_face_route_asks_again_while_move_base_still_ends_the_last_goal_then_gives_up():
-    answers = [None, None, u_turn((1.0, 1.0))]
-    face = FaceRoute(lambda goal: answers.pop(0), tries=3)
-    face.start((1.0, 1.0))
-    assert face.step(Percepts(pose=(0.0, 0.0, 0.0))) == (0.0, 0.0)   # asked twice: stand
-    linear, angular = face.step(Percepts(pose=(0.0, 0.0, 0.0)))       # the route: turn
-    assert linear == 0.0 and abs(angular) > 0.0
-    busy = FaceRoute(lambda goal: None, tries=2)
-    busy.start((1.0, 1.0))
-    assert busy.step(Percepts(pose=(0.0, 0.0, 0.0))) is None           # no route after 2 tries: move_base
