@@ -493,7 +493,8 @@ class MoveBaseClient(object):
     callback waiting for lock while the control loop sends the next goal
     marks the new goal done, so that its own result is never handed on
     (measured: actionlib's "Received comm state ACTIVE when in simple state
-    DONE" in phase2_tf_delay.test, once the loop took longer per step).
+    DONE" in phase2_tf_delay.test, while each step also asked move_base's
+    make_plan, 51d9dc1).
     """
 
     def __init__(self, runner, lock, evidence, frame_id="map"):
