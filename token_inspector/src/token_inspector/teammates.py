@@ -7,6 +7,8 @@ disc round its body centre, so move_base's costmaps mark the team mate as an
 obstacle where it stands and clear it by ray tracing once it has moved on,
 as they do with walls.
 """
+import math
+
 import numpy as np
 
 from grid_navigation.planar import compose, inverse
@@ -43,6 +45,19 @@ def body_centres(teammates, scan_pose, body_offset):
     """
     to_scan = inverse(scan_pose)
     return [compose(to_scan, compose(pose, (body_offset, 0.0, 0.0)))[:2] for pose in teammates]
+
+
+def possible_bodies(centres, own_centre, radius):
+    """(kept, left_out): the indices of centres (x, y) farther than radius from own_centre, this
+    robot's body centre in the same frame, and of the others. No team mate's centre can be that
+    near (a Burger is 138 mm wide, its disc 105 mm in radius), so such a shared pose means that
+    one of the two robots' estimates is wrong, most often both amcl clouds sure on one look-alike
+    place; cut into the scan it would wall this robot in on every side, and a robot that stands
+    still gives its amcl nothing to correct the estimate with.
+    """
+    ox, oy = own_centre
+    near = [math.hypot(x - ox, y - oy) <= radius for x, y in centres]
+    return ([i for i, n in enumerate(near) if not n], [i for i, n in enumerate(near) if n])
 
 
 def cut_at_bodies(ranges, angle_min, angle_increment, range_min, centres, radius):

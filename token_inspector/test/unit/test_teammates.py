@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from token_inspector.teammates import body_centres, cut_at_bodies, robot_names, still_on_the_way
+from token_inspector.teammates import body_centres, cut_at_bodies, possible_bodies, robot_names, still_on_the_way
 
 # A 360-beam scan, one beam per degree from straight ahead, every beam 3 m to a wall.
 ANGLE_MIN, INCREMENT, RANGE_MIN = 0.0, math.radians(1.0), 0.12
@@ -46,6 +46,14 @@ def test_body_centres_are_taken_into_the_scans_frame():
     # behind its axle is at (1, 3.032), 2.032 m straight ahead of the LiDAR.
     (x, y), = body_centres([(1.0, 3.0, -math.pi / 2)], (1.0, 1.0, math.pi / 2), -0.032)
     assert x == pytest.approx(2.032) and y == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_mate_placed_inside_this_robots_own_disc_is_left_out():
+    # Two clouds sure on one look-alike place put the mate 4 cm from this robot's centre: no
+    # Burger fits there. One 15 cm off, side by side, can be real and stays.
+    centres = [(0.04, 0.0), (0.0, -0.15), (1.0, 0.0)]
+    assert possible_bodies(centres, (0.0, 0.0), 0.105) == ([1, 2], [0])
+    assert possible_bodies(centres, (1.0, 0.05), 0.105) == ([0, 1], [2])
 
 
 def test_a_team_is_named_by_names_or_by_the_simulators_robots_list():
