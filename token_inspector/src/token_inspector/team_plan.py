@@ -7,7 +7,10 @@ length, the makespan, which ``plan_routes`` minimises (the min-max multiple
 travelling salesman problem):
 
 - ``start_costs[r][k]``: path length from robot r to token k (inf where r
-  cannot reach k, or must not be sent: it failed there);
+  cannot reach k, or must not be sent: it failed there); such a token is on
+  none of r's route, not only not first (measured on the lab world: a robot
+  that had failed at a token kept it further down its route, so its idle
+  team mate was given nothing for 130 s);
 - ``costs[j][k]``: path length from token j to token k;
 - ``fixed[r]``: the token robot r drives to now (None: it waits for one). A
   robot keeps its goal; the routes are planned on behind it.
@@ -110,7 +113,10 @@ def plan_routes(start_costs, costs, fixed, exact_limit=tour.EXACT_LIMIT):
     sub_costs = costs[np.ix_(exact, exact)]
     firsts = [_first_costs(start_costs[r], costs, goal, exact) for r, goal in enumerate(fixed)]
     lengths = [tour.subset_tour_lengths(first, sub_costs) for first in firsts]
+    masks = np.arange(2 ** len(exact))
     for r, goal in enumerate(fixed):
+        barred = sum(1 << i for i, k in enumerate(exact) if not np.isfinite(start_costs[r][k]))
+        lengths[r][(masks & barred) != 0] = np.inf
         lengths[r][0] = _to_goal(start_costs[r], goal)
     routes = []
     for r, mask in enumerate(_split(lengths)):
@@ -129,9 +135,12 @@ def plan_cost(routes, start_costs, costs):
 
 
 def _cheapest_insertion(routes, token, start_costs, costs, fixed):
-    """routes with token put where the longest route grows least, then the total."""
+    """routes with token put where the longest route grows least, then the total, on a route of a
+    robot that may visit it."""
     best = None
     for r, route in enumerate(routes):
+        if not np.isfinite(start_costs[r][token]):
+            continue
         for place in range(1 if fixed[r] is not None else 0, len(route) + 1):
             candidate = [route[:place] + [token] + route[place:] if j == r else other
                          for j, other in enumerate(routes)]

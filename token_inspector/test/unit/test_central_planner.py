@@ -71,6 +71,20 @@ def test_a_robot_is_not_sent_again_where_it_failed():
     assert 1 not in team.planner.routes["tb3_0"]
 
 
+def test_a_token_one_robot_failed_at_goes_to_its_waiting_mate_at_once():
+    team = Team({"tb3_0": (0.0, 0.0), "tb3_1": (4.2, 0.0)})
+    for name in (1, 2, 3):
+        team.planner.scheduler.mark_found(name)
+    assert team.planner.next_goal("tb3_1", -1) == 4
+    team.planner.hear("tb3_1", 4, APPROACHING, 0.0)
+    assert team.planner.next_goal("tb3_0", -1) == WAIT     # tb3_1 takes 4, 5 and 6
+    team.time = 1.0
+    team.planner.hear("tb3_1", 4, RELEASED, 1.0)            # tb3_1 could not reach 4
+    assert team.planner.next_goal("tb3_1", -1) == 5
+    assert 4 not in team.planner.routes["tb3_1"]
+    assert team.planner.next_goal("tb3_0", -1) == 4
+
+
 def two_left_and_a_robot_between():
     """Tokens 1 and 6 left; tb3_0 at x 3.4 drives to 1 (then 6: 7.4 m); tb3_1 turns up at x 0.5."""
     team = Team({"tb3_0": (3.4, 0.0)})

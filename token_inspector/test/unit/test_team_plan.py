@@ -69,6 +69,16 @@ def test_no_robot_is_sent_where_it_cannot_go_and_tokens_none_can_reach_are_left(
     assert sorted(routes[0] + routes[1]) == [0, 1, 2]
 
 
+def test_a_token_a_robot_failed_at_is_nowhere_on_its_route_though_it_lies_on_its_way():
+    start, costs = points_problem([(0, 0), (20, 0)], [(1, 0), (2, 0), (3, 0)])
+    start[0][1] = INF               # robot 0 failed at token 1, between the other two
+    for fixed, exact_limit in (([None, None], tour.EXACT_LIMIT), ([0, None], tour.EXACT_LIMIT),
+                               ([None, None], 1)):
+        routes = team_plan.plan_routes(start, costs, fixed, exact_limit)
+        assert 1 in routes[1] and 1 not in routes[0]
+        assert sorted(routes[0] + routes[1]) == [0, 1, 2]
+
+
 def test_random_labyrinth_sized_problems_get_the_best_makespan():
     rng = np.random.RandomState(3)
     for _ in range(12):
